@@ -1,0 +1,24 @@
+cmake_minimum_required(VERSION 3.22)
+project(lksim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Bit-identical output across runs needs no fast-math and no FMA contraction
+# differences between translation units: keep IEEE semantics everywhere.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+include(cmake/EmbedAssets.cmake)
+add_subdirectory(sim)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

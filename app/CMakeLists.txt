@@ -1,0 +1,12 @@
+# The headless command-line tool. Its helpers (CSV, atomic files, argument
+# parsing) form a small library that the tests link as well.
+add_library(lksim_app_common STATIC
+  atomic_file.cpp
+  cli_args.cpp
+  csv_writer.cpp
+  summary_json.cpp)
+target_include_directories(lksim_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lksim_app_common PUBLIC lksim_sim)
+
+add_executable(lksim lksim_main.cpp cmd_run.cpp cmd_tyre.cpp cmd_bench.cpp)
+target_link_libraries(lksim PRIVATE lksim_app_common)

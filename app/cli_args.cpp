@@ -1,0 +1,74 @@
+#include "cli_args.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace lksim {
+
+CliArgs::CliArgs(const std::vector<std::string>& args, const std::vector<std::string>& value_flags,
+                 const std::vector<std::string>& bool_flags) {
+  auto is = [](const std::vector<std::string>& v, const std::string& s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+  };
+  for (size_t i = 0; i < args.size(); ++i) {
+    std::string a = args[i];
+    if (a.size() > 2 && a.rfind("--", 0) == 0) {
+      std::string value;
+      bool inline_value = false;
+      if (const auto eq = a.find('='); eq != std::string::npos) {
+        value = a.substr(eq + 1);
+        a = a.substr(0, eq);
+        inline_value = true;
+      }
+      if (is(bool_flags, a)) {
+        if (inline_value) throw UsageError{a + " takes no value"};
+        values_[a].push_back("");
+      } else if (is(value_flags, a)) {
+        if (!inline_value) {
+          if (i + 1 >= args.size()) throw UsageError{a + " needs a value"};
+          value = args[++i];
+        }
+        values_[a].push_back(value);
+      } else {
+        throw UsageError{"unknown option " + a + " (see --help)"};
+      }
+    } else {
+      positionals_.push_back(a);
+    }
+  }
+}
+
+bool CliArgs::Has(const std::string& flag) const { return values_.count(flag) > 0; }
+
+std::optional<std::string> CliArgs::Value(const std::string& flag) const {
+  const auto it = values_.find(flag);
+  if (it == values_.end()) return std::nullopt;
+  return it->second.back();
+}
+
+std::vector<std::string> CliArgs::Values(const std::string& flag) const {
+  const auto it = values_.find(flag);
+  return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
+double CliArgs::Number(const std::string& flag, double def) const {
+  const auto v = Value(flag);
+  if (!v) return def;
+  char* end = nullptr;
+  const double d = std::strtod(v->c_str(), &end);
+  if (v->empty() || *end != '\0' || !std::isfinite(d))
+    throw UsageError{flag + ": expected a finite number, got '" + *v + "'"};
+  return d;
+}
+
+long CliArgs::Integer(const std::string& flag, long def) const {
+  const auto v = Value(flag);
+  if (!v) return def;
+  char* end = nullptr;
+  const long n = std::strtol(v->c_str(), &end, 10);
+  if (v->empty() || *end != '\0') throw UsageError{flag + ": expected an integer, got '" + *v + "'"};
+  return n;
+}
+
+}  // namespace lksim

@@ -1,0 +1,35 @@
+#pragma once
+// Minimal command-line parsing for the lksim subcommands: flags with values,
+// boolean flags, repeatable flags and positionals, with one-line errors.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lksim {
+
+// Thrown for a bad command line; main prints it and exits with code 2.
+struct UsageError {
+  std::string message;
+};
+
+class CliArgs {
+ public:
+  // value_flags take one value ("--csv FILE" or "--csv=FILE"); bool_flags none.
+  CliArgs(const std::vector<std::string>& args, const std::vector<std::string>& value_flags,
+          const std::vector<std::string>& bool_flags);
+
+  bool Has(const std::string& flag) const;
+  std::optional<std::string> Value(const std::string& flag) const;  // last occurrence
+  std::vector<std::string> Values(const std::string& flag) const;    // all, in order
+  double Number(const std::string& flag, double def) const;          // finite or UsageError
+  long Integer(const std::string& flag, long def) const;
+  const std::vector<std::string>& positionals() const { return positionals_; }
+
+ private:
+  std::map<std::string, std::vector<std::string>> values_;
+  std::vector<std::string> positionals_;
+};
+
+}  // namespace lksim

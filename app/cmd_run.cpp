@@ -1,0 +1,53 @@
+// `lksim run`: one scenario to a CSV trace and a JSON summary.
+#include <iostream>
+
+#include "atomic_file.h"
+#include "cli_args.h"
+#include "commands.h"
+#include "csv_writer.h"
+#include "io/scenario_loader.h"
+#include "run/runner.h"
+#include "summary_json.h"
+
+namespace lksim {
+namespace {
+
+const char* kHelp = R"(usage: lksim run [SCENARIO.json] [--set PATH=VALUE]... [--csv FILE] [--summary FILE] [--quiet]
+
+Runs a scenario (default: the shipped paper_case1_straight) and writes
+  --csv FILE       the trace, one row per output sample (default out/NAME.csv)
+  --summary FILE   the JSON summary (default out/NAME_summary.json)
+  --set PATH=VALUE override a scenario value by its JSON path, for example
+                   --set vehicle.speed_kmh=40 --set road.friction=0.5
+                   VALUE is JSON if it parses as JSON, else a string.
+  --quiet          print nothing on success
+SCENARIO may be a file or the name of a shipped scenario (lksim list).
+Outputs appear whole or not at all.
+)";
+
+}  // namespace
+
+int CmdRun(const Args& args) {
+  const CliArgs a(args, {"--set", "--csv", "--summary"}, {"--help", "--quiet"});
+  if (a.Has("--help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (a.positionals().size() > 1) throw UsageError{"expected at most one scenario"};
+  const std::string path = a.positionals().empty() ? DefaultScenarioPath() : a.positionals()[0];
+  const Scenario sc = LoadScenario(path, a.Values("--set"));
+  const std::string csv_path = a.Value("--csv").value_or("out/" + sc.name + ".csv");
+  const std::string summary_path = a.Value("--summary").value_or("out/" + sc.name + "_summary.json");
+
+  AtomicFile csv(csv_path);
+  WriteCsvHeader(csv.stream());
+  const Summary sum = RunScenario(sc, [&](const Telemetry& t) { WriteCsvRow(csv.stream(), t); });
+  csv.Commit();
+  WriteFileAtomically(summary_path, SummaryToJson(sc, sum).dump(2) + "\n");
+  if (!a.Has("--quiet"))
+    std::cout << "lksim: " << sc.name << ": " << sum.samples << " samples, " << sc.duration_s
+              << " s simulated -> " << csv_path << ", " << summary_path << "\n";
+  return 0;
+}
+
+}  // namespace lksim

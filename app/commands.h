@@ -1,0 +1,16 @@
+#pragma once
+// The lksim subcommands. Each takes the arguments after its name and returns
+// the process exit code; bad input surfaces as InputError or UsageError.
+#include <string>
+#include <vector>
+
+namespace lksim {
+
+using Args = std::vector<std::string>;
+
+int CmdRun(const Args& args);
+int CmdTyre(const Args& args);
+int CmdBench(const Args& args);
+int CmdList(const Args& args);
+
+}  // namespace lksim

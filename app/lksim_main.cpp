@@ -1,0 +1,57 @@
+// lksim: the headless command-line front end.
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "io/input_error.h"
+#include "run/runner.h"
+
+namespace {
+
+const char* kUsage = R"(lksim - lane keeping on electric power steering, simulated
+
+usage: lksim COMMAND [ARGS]
+
+commands:
+  run     run a scenario, write a CSV trace and a JSON summary
+  tyre    evaluate a Magic Formula .tir file at one point or along a sweep
+  bench   measure the real-time factor of the shipped scenarios
+  list    list the shipped scenarios
+
+`lksim COMMAND --help` describes each command. Exit codes: 0 success,
+2 bad input, 3 a run that went non-finite, 1 any other failure.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::string cmd = args[0];
+  args.erase(args.begin());
+  try {
+    if (cmd == "run") return lksim::CmdRun(args);
+    if (cmd == "tyre") return lksim::CmdTyre(args);
+    if (cmd == "bench") return lksim::CmdBench(args);
+    if (cmd == "list") return lksim::CmdList(args);
+    std::cerr << "lksim: error: unknown command '" << cmd << "' (see lksim --help)\n";
+    return 2;
+  } catch (const lksim::InputError& e) {
+    std::cerr << "lksim: error: " << e.what() << "\n";
+    return 2;
+  } catch (const lksim::UsageError& e) {
+    std::cerr << "lksim: error: " << cmd << ": " << e.message << "\n";
+    return 2;
+  } catch (const lksim::NumericalError& e) {
+    std::cerr << "lksim: error: " << e.what() << " (no output written)\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "lksim: error: " << e.what() << "\n";
+    return 1;
+  }
+}

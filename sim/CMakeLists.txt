@@ -1,0 +1,22 @@
+# The simulation core: pure C++ and Eigen. Loaders (sim/io/) are the only files
+# that read input; nothing here draws or writes files.
+lksim_embed_assets(${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
+
+add_library(lksim_sim STATIC
+  tyre/magic_formula.cpp
+  vehicle/vehicle_model.cpp
+  scenario/profile.cpp
+  scenario/scenario.cpp
+  simulation.cpp
+  run/runner.cpp
+  run/summary.cpp
+  run/columns.cpp
+  io/input_error.cpp
+  io/json_reader.cpp
+  io/text_source.cpp
+  io/tir_reader.cpp
+  io/vehicle_loader.cpp
+  io/scenario_loader.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
+target_include_directories(lksim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lksim_sim PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)

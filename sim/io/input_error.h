@@ -1,0 +1,27 @@
+#pragma once
+// The one error type for bad user input. Every loader throws it; the CLI prints
+// it as `lksim: error: FILE[:LINE]: KEY: what is wrong` and exits with code 2.
+
+#include <stdexcept>
+#include <string>
+
+namespace lksim {
+
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, std::string key, std::string what)
+      : std::runtime_error(Format(file, line, key, what)),
+        file_(std::move(file)), key_(std::move(key)), line_(line) {}
+
+  const std::string& file() const { return file_; }
+  const std::string& key() const { return key_; }
+  int line() const { return line_; }
+
+ private:
+  static std::string Format(const std::string& file, int line, const std::string& key,
+                            const std::string& what);
+  std::string file_, key_;
+  int line_;
+};
+
+}  // namespace lksim

@@ -1,0 +1,72 @@
+#include "io/text_source.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/embedded_assets.h"
+#include "io/input_error.h"
+
+namespace lksim {
+namespace fs = std::filesystem;
+namespace {
+
+std::optional<std::string> FindEmbedded(const std::string& path) {
+  const std::string norm = fs::path(path).lexically_normal().generic_string();
+  for (const EmbeddedAsset* a = EmbeddedAssets(); a->path; ++a) {
+    if (norm == a->path) return std::string(a->data, a->size);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+SourceText ReadSource(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (!in.good() && !in.eof()) throw InputError(path, 0, "", "cannot read file");
+    return {path, ss.str(), false};
+  }
+  if (fs::is_directory(path, ec)) throw InputError(path, 0, "", "is a directory, not a file");
+  // Shipped assets: the exact embedded path, or a scenario by bare name.
+  std::vector<std::string> candidates{path};
+  const fs::path p(path);
+  if (!p.has_parent_path()) {
+    const std::string stem = p.extension() == ".json" ? p.stem().string() : p.string();
+    candidates.push_back("assets/scenarios/" + stem + ".json");
+  }
+  for (const auto& c : candidates) {
+    if (auto text = FindEmbedded(c)) return {c, *text, true};
+  }
+  throw InputError(path, 0, "", "no such file");
+}
+
+std::string ResolveRelative(const SourceText& from, const std::string& ref) {
+  const fs::path r(ref);
+  if (r.is_absolute()) return ref;
+  const fs::path joined = (fs::path(from.name).parent_path() / r).lexically_normal();
+  if (from.embedded) return joined.generic_string();
+  std::error_code ec;
+  if (fs::exists(joined, ec)) return joined.string();
+  // A scenario copied out of assets/ still finds the shipped file it names, by
+  // its last two path parts ("../vehicles/compact_car.json").
+  const fs::path tail = joined.parent_path().filename() / joined.filename();
+  const std::string shipped = "assets/" + tail.generic_string();
+  if (FindEmbedded(shipped)) return shipped;
+  return joined.string();
+}
+
+std::vector<std::string> EmbeddedScenarioPaths() {
+  std::vector<std::string> out;
+  for (const EmbeddedAsset* a = EmbeddedAssets(); a->path; ++a) {
+    const std::string s = a->path;
+    if (s.rfind("assets/scenarios/", 0) == 0 && s.size() > 5 && s.substr(s.size() - 5) == ".json")
+      out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace lksim

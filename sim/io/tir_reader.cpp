@@ -1,0 +1,145 @@
+#include "io/tir_reader.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "io/input_error.h"
+#include "io/text_source.h"
+
+namespace lksim {
+namespace {
+
+using Field = double MfParams::*;
+
+const std::map<std::string, Field>& FieldTable() {
+  static const std::map<std::string, Field> table = {
+#define MF_COEF(name, def) {#name, &MfParams::name},
+#include "tyre/mf_coefficients.def"
+#undef MF_COEF
+  };
+  return table;
+}
+
+// Sections whose lines must all be `KEY = value`; others (e.g. [SHAPE] tables)
+// may hold free-form rows and are skipped line by line.
+const std::set<std::string> kStrictSections = {
+    "MODEL", "DIMENSION", "OPERATING_CONDITIONS", "VERTICAL", "STRUCTURAL",
+    "SCALING_COEFFICIENTS", "LONGITUDINAL_COEFFICIENTS", "LATERAL_COEFFICIENTS",
+    "ALIGNING_COEFFICIENTS", "ROLLING_COEFFICIENTS", "VERTICAL_FORCE_RANGE",
+    "LONG_SLIP_RANGE", "SLIP_ANGLE_RANGE", "INCLINATION_ANGLE_RANGE"};
+
+// Without these the model has no shape; a file truncated before its
+// coefficient sections fails here.
+const char* const kRequired[] = {"FNOMIN", "UNLOADED_RADIUS", "PCX1", "PDX1", "PKX1",
+                                 "PCY1",   "PDY1",            "PKY1", "PKY2", "QBZ1",
+                                 "QCZ1",   "QDZ1"};
+
+std::string Trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+// Drops a trailing `!` or `$` comment that is not inside a quoted string.
+std::string StripComment(const std::string& s) {
+  bool quoted = false;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '\'') quoted = !quoted;
+    if (!quoted && (s[i] == '!' || s[i] == '$')) return s.substr(0, i);
+  }
+  return s;
+}
+
+bool ParseNumber(const std::string& v, double* out) {
+  if (v.empty()) return false;
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (end == v.c_str() || Trim(end).size() != 0) return false;
+  *out = d;
+  return std::isfinite(d);
+}
+
+}  // namespace
+
+MfParams ParseTir(const std::string& text, const std::string& file) {
+  MfParams p;
+  p.source_name = file;
+  std::set<std::string> seen;
+  std::string section;
+  std::istringstream in(text);
+  std::string raw;
+  int line_no = 0;
+  bool any_section = false;
+  while (std::getline(in, raw)) {
+    ++line_no;
+    const std::string line = Trim(StripComment(raw));
+    if (line.empty()) continue;
+    if (line.front() == '[') {
+      if (line.back() != ']') throw InputError(file, line_no, "", "unterminated section header");
+      section = Trim(line.substr(1, line.size() - 2));
+      any_section = true;
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) {
+      if (kStrictSections.count(section))
+        throw InputError(file, line_no, "", "expected KEY = value in [" + section + "]");
+      continue;
+    }
+    const std::string key = Trim(line.substr(0, eq));
+    const std::string value = Trim(line.substr(eq + 1));
+    if (key.empty()) throw InputError(file, line_no, "", "missing key before '='");
+    if (key == "TYRESIDE") {
+      p.tyre_side = value;
+      continue;
+    }
+    if (key == "FITTYP") {
+      double d = 0;
+      if (!ParseNumber(value, &d)) throw InputError(file, line_no, key, "not a number: '" + value + "'");
+      const int f = static_cast<int>(d);
+      if (f != 6 && f != 21 && f != 61 && f != 62)
+        throw InputError(file, line_no, key,
+                         "unsupported Magic Formula version " + value + " (supported: 6, 21, 61, 62)");
+      p.fittyp = f;
+      continue;
+    }
+    const auto it = FieldTable().find(key);
+    if (it == FieldTable().end()) continue;  // a key lksim does not use
+    double d = 0;
+    if (!ParseNumber(value, &d))
+      throw InputError(file, line_no, key, "expected a finite number, got '" + value + "'");
+    p.*(it->second) = d;
+    seen.insert(key);
+  }
+  if (!any_section) throw InputError(file, 0, "", "not a .tir property file (no [SECTION] headers)");
+  for (const char* k : kRequired) {
+    if (!seen.count(k)) throw InputError(file, 0, k, "required coefficient missing (file truncated?)");
+  }
+  auto require = [&](bool ok, const char* key, const char* why) {
+    if (!ok) throw InputError(file, 0, key, why);
+  };
+  require(p.FNOMIN > 0, "FNOMIN", "must be > 0 N");
+  require(p.UNLOADED_RADIUS > 0, "UNLOADED_RADIUS", "must be > 0 m");
+  require(p.LFZO > 0, "LFZO", "must be > 0");
+  require(p.LONGVL > 0, "LONGVL", "must be > 0 m/s");
+  require(p.VERTICAL_STIFFNESS >= 0, "VERTICAL_STIFFNESS", "must be >= 0 N/m");
+  require(p.FZMIN < p.FZMAX, "FZMIN", "must be below FZMAX");
+  require(p.KPUMIN < p.KPUMAX, "KPUMIN", "must be below KPUMAX");
+  require(p.ALPMIN < p.ALPMAX, "ALPMIN", "must be below ALPMAX");
+  require(p.CAMMIN <= p.CAMMAX, "CAMMIN", "must not exceed CAMMAX");
+  require(p.PCX1 > 0, "PCX1", "shape factor must be > 0");
+  require(p.PCY1 > 0, "PCY1", "shape factor must be > 0");
+  require(p.PKY2 != 0, "PKY2", "must not be 0 (divides the load)");
+  return p;
+}
+
+MfParams LoadTir(const std::string& path) {
+  const SourceText src = ReadSource(path);
+  return ParseTir(src.text, src.name);
+}
+
+}  // namespace lksim

@@ -1,0 +1,41 @@
+#include "io/vehicle_loader.h"
+
+#include "io/input_error.h"
+#include "io/text_source.h"
+#include "io/tir_reader.h"
+
+namespace lksim {
+
+VehicleParams LoadVehicle(const std::string& path, const Json& patch) {
+  const SourceText src = ReadSource(path);
+  Json doc = ParseJsonText(src.text, src.name);
+  if (!doc.is_object()) throw InputError(src.name, 0, "<top level>", "expected a JSON object");
+  for (auto it = patch.begin(); it != patch.end(); ++it) doc[it.key()] = it.value();
+
+  const JsonReader r(doc, src.name, "");
+  if (r.String("type", "") != "lksim_vehicle")
+    r.Fail("type", "not an lksim vehicle file (expected \"type\": \"lksim_vehicle\")");
+  VehicleParams v;
+  v.name = r.String("name");
+  v.source = r.String("source");
+  const Range pos = Range::Positive();
+  v.mass_kg = r.Number("mass_kg", Range{0, 1e5, true, false});
+  v.yaw_inertia_kgm2 = r.Number("yaw_inertia_kgm2", pos);
+  v.cg_to_front_axle_m = r.Number("cg_to_front_axle_m", Range{0, 10, true, false});
+  v.cg_to_rear_axle_m = r.Number("cg_to_rear_axle_m", Range{0, 10, true, false});
+  v.track_front_m = r.Number("track_front_m", Range{0, 5, true, false});
+  v.track_rear_m = r.Number("track_rear_m", Range{0, 5, true, false});
+  v.cg_height_m = r.Number("cg_height_m", Range{0, 5, false, false});
+  v.wheel_inertia_front_kgm2 = r.Number("wheel_inertia_front_kgm2", pos);
+  v.wheel_inertia_rear_kgm2 = r.Number("wheel_inertia_rear_kgm2", pos);
+  v.steering_ratio = r.Number("steering_ratio", Range{1, 50, false, false});
+  v.max_drive_torque_nm = r.Number("max_drive_torque_nm", pos);
+  v.tyre_front_file = ResolveRelative(src, r.String("tyre_front"));
+  v.tyre_rear_file = ResolveRelative(src, r.String("tyre_rear"));
+  r.Finish();
+  v.tyre_front = LoadTir(v.tyre_front_file);
+  v.tyre_rear = v.tyre_rear_file == v.tyre_front_file ? v.tyre_front : LoadTir(v.tyre_rear_file);
+  return v;
+}
+
+}  // namespace lksim

@@ -1,0 +1,174 @@
+#include "vehicle/vehicle_model.h"
+
+#include <cmath>
+
+#include "tyre/magic_formula.h"
+
+namespace lksim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Low-speed slip damping (Pacejka 2006 §7.2.2, k_Vlow0 = 770 N s/m): keeps the
+// transient slip states damped when the |vx|/sigma term vanishes near standstill.
+constexpr double kLowSpeedDampingNspm = 770.0;
+
+double SmoothSign(double x, double width) { return std::tanh(x / width); }
+
+}  // namespace
+
+VehicleState::Vec VehicleState::Pack() const {
+  Vec v;
+  v << vx_mps, vy_mps, yaw_rate_radps, wheel_speed_radps[0], wheel_speed_radps[1],
+      wheel_speed_radps[2], wheel_speed_radps[3], x_m, y_m, yaw_rad, kappa_t[0], kappa_t[1],
+      kappa_t[2], kappa_t[3], tan_alpha_t[0], tan_alpha_t[1], tan_alpha_t[2], tan_alpha_t[3],
+      ax_lt_mps2, ay_lt_mps2;
+  return v;
+}
+
+void VehicleState::Unpack(const Vec& v) {
+  vx_mps = v[0];
+  vy_mps = v[1];
+  yaw_rate_radps = v[2];
+  for (int i = 0; i < 4; ++i) {
+    wheel_speed_radps[i] = v[3 + i];
+    kappa_t[i] = v[10 + i];
+    tan_alpha_t[i] = v[14 + i];
+  }
+  x_m = v[7];
+  y_m = v[8];
+  yaw_rad = v[9];
+  ax_lt_mps2 = v[18];
+  ay_lt_mps2 = v[19];
+}
+
+std::array<double, 4> StaticWheelLoads(const VehicleParams& p) {
+  const double w = p.mass_kg * p.gravity_mps2, l = p.wheelbase_m();
+  const double front = w * p.cg_to_rear_axle_m / (2 * l);
+  const double rear = w * p.cg_to_front_axle_m / (2 * l);
+  return {front, front, rear, rear};
+}
+
+VehicleState VehicleAtSpeed(const VehicleParams& p, double speed_mps) {
+  VehicleState s;
+  s.vx_mps = speed_mps;
+  const auto fz = StaticWheelLoads(p);
+  for (int i = 0; i < 4; ++i) {
+    const MfParams& t = i < 2 ? p.tyre_front : p.tyre_rear;
+    s.wheel_speed_radps[i] = speed_mps / MfEffectiveRollingRadius(t, fz[i]);
+  }
+  return s;
+}
+
+VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& s,
+                                    const VehicleInputs& u, VehicleOutputs* out) {
+  const double m = p.mass_kg, h = p.cg_height_m, l = p.wheelbase_m();
+  const double a = p.cg_to_front_axle_m, b = p.cg_to_rear_axle_m;
+  const double r = s.yaw_rate_radps;
+
+  // Quasi-static loads from the lagged accelerations (docs/model.md, "Loads").
+  const auto fz_static = StaticWheelLoads(p);
+  const double dlong = m * s.ax_lt_mps2 * h / (2 * l);
+  const double dlat_f = m * s.ay_lt_mps2 * h * b / (l * p.track_front_m);
+  const double dlat_r = m * s.ay_lt_mps2 * h * a / (l * p.track_rear_m);
+  const std::array<double, 4> fz = {
+      fz_static[0] - dlong - dlat_f, fz_static[1] - dlong + dlat_f,
+      fz_static[2] + dlong - dlat_r, fz_static[3] + dlong + dlat_r};
+
+  // Wheel positions in the body frame, left wheels at +y.
+  const std::array<double, 4> px = {a, a, -b, -b};
+  const std::array<double, 4> py = {p.track_front_m / 2, -p.track_front_m / 2,
+                                    p.track_rear_m / 2, -p.track_rear_m / 2};
+  const double cd = std::cos(u.road_wheel_angle_rad), sd = std::sin(u.road_wheel_angle_rad);
+
+  VehicleState::Vec d = VehicleState::Vec::Zero();
+  double sum_fx = 0, sum_fy = 0, sum_mz = 0;
+  for (int i = 0; i < 4; ++i) {
+    const bool front = i < 2;
+    const MfParams& tp = front ? p.tyre_front : p.tyre_rear;
+    const double c = front ? cd : 1.0, sn = front ? sd : 0.0;
+    // Wheel-centre velocity, body frame, then rotated into the wheel frame.
+    const double vbx = s.vx_mps - r * py[i];
+    const double vby = s.vy_mps + r * px[i];
+    const double vxw = c * vbx + sn * vby;
+    const double vyw = -sn * vbx + c * vby;
+    const double fzi = std::max(fz[i], 0.0);
+    const double re = MfEffectiveRollingRadius(tp, fzi);
+    const double omega = s.wheel_speed_radps[i];
+
+    MfInput in;
+    in.fz_n = fzi;
+    in.kappa = s.kappa_t[i];
+    in.alpha_rad = std::atan(s.tan_alpha_t[i]);
+    in.vx_mps = vxw;
+    in.friction = u.friction;
+    const MfOutput f = MfSteadyState(tp, in);
+    double fx = f.fx_n, fy = f.fy_n;
+
+    // Transient slip: sigma * d(slip)/dt + |vx| * slip = slip velocity.
+    const MfRelaxation relax = MfRelaxationLengths(tp, fzi);
+    const double vsx = vxw - re * omega;
+    const double avx = std::fabs(vxw);
+    d[10 + i] = (-vsx - avx * s.kappa_t[i]) / relax.sigma_kappa_m;
+    d[14 + i] = (vyw - avx * s.tan_alpha_t[i]) / relax.sigma_alpha_m;
+    if (avx < tp.VXLOW) {
+      const double k = 0.5 * kLowSpeedDampingNspm * (1 + std::cos(kPi * avx / tp.VXLOW));
+      fx -= k * vsx;
+      fy -= k * vyw;
+    }
+
+    // Wheel spin: J * domega/dt = T_drive - T_brake * sgn(omega) - Fx * R_loaded + My.
+    const double inertia = front ? p.wheel_inertia_front_kgm2 : p.wheel_inertia_rear_kgm2;
+    const double brake = u.brake_torque_nm[i] * SmoothSign(omega, 0.05);
+    d[3 + i] = (u.drive_torque_nm[i] - brake - fx * MfLoadedRadius(tp, fzi) + f.my_nm) / inertia;
+
+    // Tyre forces into the body frame.
+    const double fbx = c * fx - sn * fy;
+    const double fby = sn * fx + c * fy;
+    sum_fx += fbx;
+    sum_fy += fby;
+    sum_mz += px[i] * fby - py[i] * fbx;
+
+    if (out) {
+      WheelOutputs& w = out->wheel[i];
+      w.fz_n = fzi;
+      w.kappa = s.kappa_t[i];
+      w.alpha_rad = in.alpha_rad;
+      w.fx_n = fx;
+      w.fy_n = fy;
+      w.mz_nm = f.mz_nm;
+      w.radius_eff_m = re;
+    }
+  }
+
+  // Body: m(dvx/dt - vy*r) = sum Fx, m(dvy/dt + vx*r) = sum Fy, Jz*dr/dt = sum Mz.
+  const double ax = sum_fx / m, ay = sum_fy / m;
+  d[0] = ax + s.vy_mps * r;
+  d[1] = ay - s.vx_mps * r;
+  d[2] = sum_mz / p.yaw_inertia_kgm2;
+  const double cpsi = std::cos(s.yaw_rad), spsi = std::sin(s.yaw_rad);
+  d[7] = s.vx_mps * cpsi - s.vy_mps * spsi;
+  d[8] = s.vx_mps * spsi + s.vy_mps * cpsi;
+  d[9] = r;
+  d[18] = (ax - s.ax_lt_mps2) / kLoadTransferLagS;
+  d[19] = (ay - s.ay_lt_mps2) / kLoadTransferLagS;
+  if (out) {
+    out->ax_mps2 = ax;
+    out->ay_mps2 = ay;
+  }
+  return d;
+}
+
+void StepVehicleRk4(const VehicleParams& p, VehicleState& s, const VehicleInputs& u, double dt_s) {
+  const VehicleState::Vec y0 = s.Pack();
+  VehicleState tmp = s;
+  const VehicleState::Vec k1 = VehicleDerivative(p, s, u);
+  tmp.Unpack(y0 + 0.5 * dt_s * k1);
+  const VehicleState::Vec k2 = VehicleDerivative(p, tmp, u);
+  tmp.Unpack(y0 + 0.5 * dt_s * k2);
+  const VehicleState::Vec k3 = VehicleDerivative(p, tmp, u);
+  tmp.Unpack(y0 + dt_s * k3);
+  const VehicleState::Vec k4 = VehicleDerivative(p, tmp, u);
+  s.Unpack(y0 + (dt_s / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
+}
+
+}  // namespace lksim

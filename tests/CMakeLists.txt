@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(lksim_tests
+  test_magic_formula.cpp)
+target_link_libraries(lksim_tests PRIVATE lksim_app_common GTest::gtest GTest::gtest_main)
+target_compile_definitions(lksim_tests PRIVATE LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(lksim_tests DISCOVERY_TIMEOUT 60)
