@@ -41,7 +41,13 @@ int CmdRun(const Args& args) {
 
   AtomicFile csv(csv_path);
   WriteCsvHeader(csv.stream());
-  const Summary sum = RunScenario(sc, [&](const Telemetry& t) { WriteCsvRow(csv.stream(), t); });
+  Summary sum;
+  try {
+    sum = RunScenario(sc, [&](const Telemetry& t) { WriteCsvRow(csv.stream(), t); });
+  } catch (const NumericalError& e) {
+    std::cerr << "lksim: error: " << sc.source << ": " << e.what() << " (no output written)\n";
+    return 3;
+  }
   csv.Commit();
   WriteFileAtomically(summary_path, SummaryToJson(sc, sum).dump(2) + "\n");
   if (!a.Has("--quiet"))

@@ -1,7 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(lksim_tests
-  test_magic_formula.cpp)
+  test_helpers.cpp
+  test_magic_formula.cpp
+  test_vehicle_physics.cpp)
 target_link_libraries(lksim_tests PRIVATE lksim_app_common GTest::gtest GTest::gtest_main)
-target_compile_definitions(lksim_tests PRIVATE LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(lksim_tests PRIVATE
+  LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  LKSIM_BINARY="$<TARGET_FILE:lksim>")
+add_dependencies(lksim_tests lksim)
 gtest_discover_tests(lksim_tests DISCOVERY_TIMEOUT 60)

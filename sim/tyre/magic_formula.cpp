@@ -1,7 +1,9 @@
 #include "tyre/magic_formula.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <string>
 
 namespace lksim {
 namespace {
@@ -116,6 +118,13 @@ double MfEffectiveRollingRadius(const MfParams& p, double fz_n) {
   const double rho_d = rho_fz * cz / p.FNOMIN;     // normalised, = Fz/Fz0
   const double r_omega = p.UNLOADED_RADIUS * p.Q_RE0;
   return r_omega - (p.FNOMIN / cz) * (p.DREFF * std::atan(p.BREFF * rho_d) + p.FREFF * rho_d);
+}
+
+bool MfIsLeftTyre(const MfParams& p) {
+  std::string side;
+  for (char c : p.tyre_side)
+    if (c != '\'' && c != ' ') side += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return side.rfind("RIGHT", 0) != 0;
 }
 
 double MfLoadedRadius(const MfParams& p, double fz_n) {

@@ -52,6 +52,10 @@ MfRelaxation MfRelaxationLengths(const MfParams& p, double fz_n);
 // radius for which omega*Re is the forward speed of a free-rolling wheel.
 // Falls back to the unloaded radius when the file gives no vertical data.
 double MfEffectiveRollingRadius(const MfParams& p, double fz_n);
+// True unless the file's TYRESIDE says RIGHT (a file with no TYRESIDE counts
+// as a left tyre, as in MF-Tyre).
+bool MfIsLeftTyre(const MfParams& p);
+
 // Loaded radius R0 - Fz/Cz, m: the lever arm of Fx about the wheel centre.
 double MfLoadedRadius(const MfParams& p, double fz_n);
 

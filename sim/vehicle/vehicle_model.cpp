@@ -101,7 +101,16 @@ VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& 
     in.alpha_rad = std::atan(s.tan_alpha_t[i]);
     in.vx_mps = vxw;
     in.friction = u.friction;
-    const MfOutput f = MfSteadyState(tp, in);
+    // A tyre on the other side of the car from the one measured is its mirror
+    // image (TYRESIDE): slip angle in and lateral force and moment out flip
+    // sign, so ply-steer and conicity offsets cancel across an axle.
+    const bool left_wheel = i == kFL || i == kRL;
+    const double mirror = left_wheel == MfIsLeftTyre(tp) ? 1.0 : -1.0;
+    in.alpha_rad *= mirror;
+    MfOutput f = MfSteadyState(tp, in);
+    f.fy_n *= mirror;
+    f.mz_nm *= mirror;
+    in.alpha_rad *= mirror;
     double fx = f.fx_n, fy = f.fy_n;
 
     // Transient slip: sigma * d(slip)/dt + |vx| * slip = slip velocity.

@@ -1,0 +1,160 @@
+// The 7-DOF plant against independent results (model-notes section 6):
+// linear single-track yaw gain, free rolling, the friction limit, standstill,
+// mirror symmetry, determinism and integrator convergence.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "io/scenario_loader.h"
+#include "run/runner.h"
+#include "tyre/magic_formula.h"
+
+namespace lksim {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+std::vector<Telemetry> RunRows(const std::string& scenario, const std::vector<std::string>& sets,
+                           double dt_override = 0) {
+  const Scenario sc = LoadScenario(scenario, sets);
+  std::vector<Telemetry> rows;
+  RunScenario(sc, [&](const Telemetry& t) { rows.push_back(t); }, dt_override);
+  return rows;
+}
+
+// Steady yaw rate for a constant road-wheel angle at one speed.
+double SteadyYawRate(double speed_kmh, double delta_deg) {
+  const auto rows = RunRows("iso7401_step_steer",
+                        {"vehicle.speed_kmh=" + std::to_string(speed_kmh), "duration_s=10",
+                         "steer.start_s=0", "steer.rise_s=1", "steer.amplitude_deg=" + std::to_string(delta_deg)});
+  return rows.back().vehicle.yaw_rate_radps;
+}
+
+// r/delta = v / (L + Kus v^2), Kus = (m/L)(b/Cf - a/Cr), with the axle
+// cornering stiffnesses 2|Kya| at the static loads. At ay <= 1 m/s^2 the
+// load transfer and tyre nonlinearity are small; the +-delta difference
+// cancels the tyres' offsets. Tolerance 3 %: the 7-DOF model keeps what the
+// linear one drops (drive force steered with the wheels, load transfer, the
+// slip-angle atan), each well under 1 % here.
+TEST(VehiclePhysics, SteadyStateYawGainMatchesSingleTrack) {
+  const Scenario sc = LoadScenario("iso7401_step_steer");
+  const VehicleParams& v = sc.params.vehicle;
+  const double fzf = v.mass_kg * v.gravity_mps2 * v.cg_to_rear_axle_m / (2 * v.wheelbase_m());
+  const double fzr = v.mass_kg * v.gravity_mps2 * v.cg_to_front_axle_m / (2 * v.wheelbase_m());
+  const double cf = 2 * std::fabs(MfCorneringStiffness(v.tyre_front, fzf));
+  const double cr = 2 * std::fabs(MfCorneringStiffness(v.tyre_rear, fzr));
+  const double l = v.wheelbase_m();
+  const double kus = v.mass_kg / l * (v.cg_to_rear_axle_m / cf - v.cg_to_front_axle_m / cr);
+  EXPECT_GT(kus, 0) << "the shipped car understeers";
+  for (double kmh : {36.0, 72.0}) {
+    const double speed = kmh / 3.6;
+    // A road-wheel angle for ay of about 1 m/s^2.
+    const double delta_deg = (l + kus * speed * speed) / (speed * speed) / kDeg;
+    const double r = (SteadyYawRate(kmh, delta_deg) - SteadyYawRate(kmh, -delta_deg)) / 2;
+    const double gain = r / (delta_deg * kDeg);
+    const double expect = speed / (l + kus * speed * speed);
+    EXPECT_NEAR(gain, expect, 0.03 * expect) << kmh << " km/h";
+  }
+}
+
+TEST(VehiclePhysics, FreeRollingWheelsMatchForwardSpeed) {
+  const auto rows = RunRows("iso7401_step_steer", {"steer.amplitude_deg=0", "vehicle.speed_control=false",
+                                               "duration_s=5"});
+  const Telemetry& t = rows.back();
+  const Scenario sc = LoadScenario("iso7401_step_steer");
+  for (int i = 0; i < 4; ++i) {
+    const double surface_speed = t.vehicle.wheel_speed_radps[i] * t.forces.wheel[i].radius_eff_m;
+    const double slip = surface_speed / t.vehicle.vx_mps - 1;
+    // A free-rolling tyre settles where Fx balances rolling resistance: at
+    // kappa = -SHx (the tyre's own offset, |PHX1 + PHX2 dfz| < 3e-3 here)
+    // plus My/(R Kxk) ~ 5e-4. Bound: |SHx| at this load + 1e-3.
+    const MfParams& tp = i < 2 ? sc.params.vehicle.tyre_front : sc.params.vehicle.tyre_rear;
+    const double dfz = (t.forces.wheel[i].fz_n - tp.FNOMIN) / tp.FNOMIN;
+    EXPECT_LT(std::fabs(slip), std::fabs(tp.PHX1 + tp.PHX2 * dfz) + 1e-3) << "wheel " << i;
+    // ...and the slip the tyre sees is exactly that kinematic slip (settled).
+    EXPECT_NEAR(slip, t.forces.wheel[i].kappa, 1e-5) << "wheel " << i;
+  }
+  // Rolling resistance slows the car, a little: QSY1 * g ~ 0.1 m/s^2.
+  EXPECT_LT(t.vehicle.vx_mps, rows.front().vehicle.vx_mps);
+  EXPECT_GT(t.vehicle.vx_mps, rows.front().vehicle.vx_mps - 1.0);
+}
+
+// Lateral acceleration saturates near mu*g, a little below it because the
+// load transfer lowers the axles' total grip (degressive Fz dependence).
+TEST(VehiclePhysics, LateralAccelerationSaturatesNearMuG) {
+  for (double mu : {0.9, 0.5}) {
+    const auto rows = RunRows("iso4138_steady_circle", {"road.friction=" + std::to_string(mu)});
+    double peak = 0;
+    for (const auto& t : rows) peak = std::max(peak, std::fabs(t.forces.ay_mps2));
+    EXPECT_GT(peak, 0.80 * mu * 9.81) << "mu " << mu;
+    EXPECT_LT(peak, 1.03 * mu * 9.81) << "mu " << mu;
+  }
+}
+
+TEST(VehiclePhysics, StartsFromStandstill) {
+  const auto rows = RunRows("iso7401_step_steer", {"vehicle.initial_speed_kmh=0", "vehicle.speed_kmh=20",
+                                               "steer.amplitude_deg=0", "duration_s=20"});
+  EXPECT_EQ(rows.front().vehicle.vx_mps, 0.0);
+  for (const auto& t : rows) {
+    EXPECT_TRUE(std::isfinite(t.vehicle.vx_mps));
+    EXPECT_LT(std::fabs(t.forces.wheel[0].kappa), 1.5);
+  }
+  EXPECT_NEAR(rows.back().vehicle.vx_mps, 20 / 3.6, 0.2);
+}
+
+TEST(VehiclePhysics, MirroredSteeringGivesMirroredMotion) {
+  const auto pos = RunRows("table_lane_change", {});
+  const auto neg = RunRows("table_lane_change", {"steer.points_deg=[[0,0],[1,0],[1.6,-1.2],[2.4,1.2],[3,0],[8,0]]"});
+  ASSERT_EQ(pos.size(), neg.size());
+  double max_y = 0;
+  for (size_t i = 0; i < pos.size(); ++i) {
+    max_y = std::max(max_y, std::fabs(pos[i].vehicle.y_m));
+    EXPECT_NEAR(pos[i].vehicle.y_m, -neg[i].vehicle.y_m, 1e-9);
+    EXPECT_NEAR(pos[i].vehicle.yaw_rad, -neg[i].vehicle.yaw_rad, 1e-12);
+    EXPECT_NEAR(pos[i].vehicle.x_m, neg[i].vehicle.x_m, 1e-9);
+  }
+  EXPECT_GT(max_y, 1.0);  // the manoeuvre really moved the car sideways
+}
+
+TEST(VehiclePhysics, RunsAreBitwiseDeterministic) {
+  const auto a = RunRows("sine_steer", {});
+  const auto b = RunRows("sine_steer", {});
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    const auto va = a[i].vehicle.Pack(), vb = b[i].vehicle.Pack();
+    EXPECT_EQ(std::memcmp(va.data(), vb.data(), sizeof(double) * va.size()), 0) << "row " << i;
+  }
+}
+
+// The default step against a 10x finer one: the benchmark's accuracy criterion
+// (max lateral position error under 1 cm) must hold for every shipped scenario.
+TEST(VehiclePhysics, DefaultStepConvergesToFinerStep) {
+  for (const char* name : {"iso7401_step_steer", "sine_steer", "table_lane_change", "iso4138_steady_circle"}) {
+    const Scenario sc = LoadScenario(name);
+    const auto coarse = RunRows(name, {});
+    const auto fine = RunRows(name, {}, sc.params.dt_s / 10);
+    ASSERT_EQ(coarse.size(), fine.size()) << name;
+    double err = 0;
+    for (size_t i = 0; i < coarse.size(); ++i)
+      err = std::max(err, std::fabs(coarse[i].vehicle.y_m - fine[i].vehicle.y_m));
+    EXPECT_LT(err, 0.01) << name;
+    EXPECT_EQ(coarse.back().time_s, fine.back().time_s);
+  }
+}
+
+TEST(VehiclePhysics, NonFiniteStateStopsTheRunWithItsName) {
+  // A near-zero yaw inertia makes the yaw dynamics violently unstable at dt.
+  const Scenario sc = LoadScenario("iso7401_step_steer", {"vehicle.params.yaw_inertia_kgm2=0.001"});
+  try {
+    RunScenario(sc, nullptr);
+    FAIL() << "expected NumericalError";
+  } catch (const NumericalError& e) {
+    EXPECT_GT(e.time_s, 0);
+    EXPECT_FALSE(e.variable.empty());
+    EXPECT_NE(std::string(e.what()).find(e.variable), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace lksim
