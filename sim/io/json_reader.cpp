@@ -44,6 +44,11 @@ Json ParseJsonText(const std::string& text, const std::string& file) {
     const auto pos = what.find("parse error");
     if (pos != std::string::npos) what = what.substr(pos);
     throw InputError(file, line, "", "malformed JSON: " + what);
+  } catch (const Json::exception& e) {
+    // Number overflow (1e999) and the like carry no position.
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    throw InputError(file, 0, "", "malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
   }
 }
 

@@ -32,6 +32,8 @@ void ApplyOverride(Json& doc, const std::string& assignment) {
     value = Json::parse(text);
   } catch (const Json::parse_error&) {
     value = text;  // not JSON: a plain string
+  } catch (const Json::exception&) {
+    throw InputError("--set", 0, path, "number out of range: " + text);
   }
   Json* node = &doc;
   size_t start = 0;

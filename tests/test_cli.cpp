@@ -1,0 +1,200 @@
+// The real lksim binary: outputs, determinism, --set, the tyre tool, and every
+// kind of bad input (exit code 2, a one-line error, no output left behind).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "test_helpers.h"
+
+namespace lksim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::Lksim;
+using test::ReadFile;
+using test::RunCommand;
+
+void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// A scenario file outside assets/, naming the shipped vehicle by absolute path.
+std::string ScenarioJson(const std::string& extra = "") {
+  return std::string(R"({"duration_s": 1, "dt_s": 0.005, )") + extra +
+         R"("vehicle": {"file": ")" LKSIM_SOURCE_DIR R"(/assets/vehicles/compact_car.json", "speed_kmh": 50},
+  "road": {"friction": 0.9},
+  "steer": {"type": "step", "start_s": 0.2, "amplitude_deg": 1}})";
+}
+
+// Runs `lksim run` expecting failure with exit 2; checks the message and that
+// neither output exists afterwards (and no temporary file is left).
+void ExpectBadInput(const std::string& args, const std::string& needle) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  const int rc = RunCommand(Lksim() + " run " + args + " --csv " + dir + "/t.csv --summary " + dir + "/s.json", &out);
+  EXPECT_EQ(rc, 2) << args << "\n" << out;
+  EXPECT_EQ(out.rfind("lksim: error: ", 0), 0u) << out;
+  EXPECT_NE(out.find(needle), std::string::npos) << "wanted '" << needle << "' in: " << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << "one line: " << out;
+  EXPECT_TRUE(fs::is_empty(dir)) << "output left behind for " << args;
+}
+
+TEST(Cli, RunWritesCsvAndSummary) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  ASSERT_EQ(RunCommand(Lksim() + " run iso7401_step_steer --csv " + dir + "/a.csv --summary " + dir + "/a.json", &out), 0) << out;
+  const std::string csv = ReadFile(dir + "/a.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  for (const char* col : {"time_s", "x_m", "y_m", "yaw_rad", "vx_mps", "vy_mps", "yaw_rate_radps",
+                          "road_wheel_angle_rad", "lateral_accel_mps2", "wheel_speed_fl_radps",
+                          "wheel_speed_fr_radps", "wheel_speed_rl_radps", "wheel_speed_rr_radps"})
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+  // 6 s at 100 Hz plus the t = 0 row, plus the header.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 602);
+  const auto j = nlohmann::json::parse(ReadFile(dir + "/a.json"));
+  EXPECT_EQ(j["scenario"], "iso7401_step_steer");
+  EXPECT_NEAR(j["duration_s"].get<double>(), 6.0, 1e-12);
+  EXPECT_GT(j["max_abs_lateral_accel_mps2"].get<double>(), 3.0);
+}
+
+TEST(Cli, RunWithoutArgumentsWritesUnderOut) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  ASSERT_EQ(RunCommand("cd " + dir + " && " + Lksim() + " run", &out), 0) << out;
+  bool csv = false, json = false;
+  for (const auto& e : fs::directory_iterator(dir + "/out")) {
+    csv |= e.path().extension() == ".csv";
+    json |= e.path().extension() == ".json";
+  }
+  EXPECT_TRUE(csv && json);
+}
+
+TEST(Cli, TwoRunsGiveIdenticalCsvBytes) {
+  const std::string dir = test::TempDir();
+  for (const char* n : {"1", "2"})
+    ASSERT_EQ(RunCommand(Lksim() + " run sine_steer --quiet --csv " + dir + "/" + n + ".csv --summary " + dir + "/" + n + ".json"), 0);
+  const std::string a = ReadFile(dir + "/1.csv"), b = ReadFile(dir + "/2.csv");
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_EQ(a, b);
+}
+
+TEST(Cli, SetOverridesScenarioValues) {
+  const std::string dir = test::TempDir();
+  ASSERT_EQ(RunCommand(Lksim() + " run iso7401_step_steer --quiet --set vehicle.speed_kmh=40 --set duration_s=2 "
+                       "--set road.friction=0.5 --set dt_s=0.001 --csv " + dir + "/a.csv --summary " + dir + "/a.json"), 0);
+  const auto j = nlohmann::json::parse(ReadFile(dir + "/a.json"));
+  EXPECT_NEAR(j["duration_s"].get<double>(), 2.0, 1e-12);
+  EXPECT_EQ(j["dt_s"].get<double>(), 0.001);
+  EXPECT_NEAR(j["final_speed_mps"].get<double>(), 40 / 3.6, 0.2);
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+  for (const char* cmd : {"", "run ", "tyre ", "bench ", "list "}) {
+    std::string out;
+    EXPECT_EQ(RunCommand(Lksim() + " " + cmd + "--help", &out), 0) << cmd;
+    EXPECT_NE(out.find("usage"), std::string::npos) << cmd;
+  }
+}
+
+TEST(Cli, TyrePointAndSweep) {
+  std::string out;
+  const std::string tir = LKSIM_SOURCE_DIR "/assets/tyres/pacejka2006_205_60R15.tir";
+  ASSERT_EQ(RunCommand(Lksim() + " tyre " + tir + " --fz 4000 --alpha-deg 3", &out), 0) << out;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_LT(j["fy_n"].get<double>(), -1000);  // ISO-W: alpha > 0 gives Fy < 0
+  EXPECT_TRUE(j.contains("fx_n") && j.contains("mz_nm"));
+  const std::string dir = test::TempDir();
+  ASSERT_EQ(RunCommand(Lksim() + " tyre " + tir + " --fz 4000 --sweep kappa --from -0.5 --to 0.5 --steps 21 --csv " + dir + "/k.csv", &out), 0) << out;
+  const std::string csv = ReadFile(dir + "/k.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "kappa,fx_n,fy_n,mz_nm");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 22);
+  EXPECT_EQ(RunCommand(Lksim() + " tyre " + tir + " --fz -5", &out), 2);
+  EXPECT_EQ(RunCommand(Lksim() + " tyre " + tir + " --fz 4000 --alpha-deg abc", &out), 2);
+}
+
+TEST(BadInput, MalformedJson) {
+  const std::string dir = test::TempDir() + "_in";
+  fs::create_directories(dir);
+  Write(dir + "/bad.json", "{\n  \"duration_s\": 1,\n  \"dt_s\": \n}");
+  ExpectBadInput(dir + "/bad.json", "bad.json:4");
+}
+
+TEST(BadInput, UnknownKeySuggestsNearest) {
+  ExpectBadInput("iso7401_step_steer --set road.frction=0.5", "did you mean 'friction'");
+  const std::string dir = test::TempDir() + "_in";
+  fs::create_directories(dir);
+  Write(dir + "/s.json", ScenarioJson(R"("duraton_s": 3, )"));
+  ExpectBadInput(dir + "/s.json", "did you mean 'duration_s'");
+}
+
+TEST(BadInput, MissingKeyWrongTypeNonFiniteAndRange) {
+  ExpectBadInput("iso7401_step_steer --set duration_s=\\\"long\\\"", "duration_s: expected a number");
+  ExpectBadInput("iso7401_step_steer --set dt_s=0", "dt_s: out of range");
+  ExpectBadInput("iso7401_step_steer --set dt_s=-0.01", "dt_s: out of range");
+  ExpectBadInput("iso7401_step_steer --set road.friction=-0.1", "road.friction: out of range");
+  ExpectBadInput("iso7401_step_steer --set vehicle.params.mass_kg=0", "mass_kg: out of range");
+  ExpectBadInput("iso7401_step_steer --set vehicle.speed_kmh=1e999", "vehicle.speed_kmh: number out of range");
+  const std::string in = test::TempDir() + "_in";
+  fs::create_directories(in);
+  Write(in + "/inf.json", ScenarioJson(R"("output_rate_hz": 1e999, )"));
+  ExpectBadInput(in + "/inf.json", "inf.json: malformed JSON: number overflow");
+  ExpectBadInput("iso7401_step_steer --set vehicle.speed_kmh=NaN", "vehicle.speed_kmh: expected a number");
+  ExpectBadInput("iso7401_step_steer --set steer.type=stepp", "did you mean 'step'");
+  ExpectBadInput("iso7401_step_steer --set output_rate_hz=33", "output_rate_hz: must divide");
+  Write(in + "/s.json", R"({"duration_s": 1, "dt_s": 0.005, "road": {"friction": 1}})");
+  ExpectBadInput(in + "/s.json", "vehicle: required key missing");
+}
+
+TEST(BadInput, MissingFiles) {
+  ExpectBadInput("/nonexistent/scenario.json", "no such file");
+  const std::string dir = test::TempDir() + "_in";
+  fs::create_directories(dir);
+  Write(dir + "/s.json", std::string(R"({"duration_s": 1, "dt_s": 0.005, "vehicle": {"file": "nope.json", "speed_kmh": 50}, "road": {"friction": 1}})"));
+  ExpectBadInput(dir + "/s.json", "nope.json: no such file");
+}
+
+TEST(BadInput, TruncatedAndMalformedTir) {
+  const std::string dir = test::TempDir() + "_in";
+  fs::create_directories(dir);
+  const std::string tir = ReadFile(LKSIM_SOURCE_DIR "/assets/tyres/pacejka2006_205_60R15.tir");
+  Write(dir + "/trunc.tir", tir.substr(0, tir.find("[LATERAL_COEFFICIENTS]")));
+  std::string bad = tir;
+  bad.replace(bad.find("PKY1                     = -14.95"), 33, "PKY1                     = -14.9x");
+  Write(dir + "/bad.tir", bad);
+  Write(dir + "/noeq.tir", "[MODEL]\nFITTYP = 61\n[LATERAL_COEFFICIENTS]\nPCY1 1.3\n");
+  std::string out;
+  EXPECT_EQ(RunCommand(Lksim() + " tyre " + dir + "/trunc.tir --fz 4000", &out), 2);
+  EXPECT_NE(out.find("trunc.tir: PCY1: required coefficient missing"), std::string::npos) << out;
+  EXPECT_EQ(RunCommand(Lksim() + " tyre " + dir + "/bad.tir --fz 4000", &out), 2);
+  EXPECT_NE(out.find("bad.tir:"), std::string::npos);
+  EXPECT_NE(out.find(": PKY1: expected a finite number"), std::string::npos) << out;
+  EXPECT_EQ(RunCommand(Lksim() + " tyre " + dir + "/noeq.tir --fz 4000", &out), 2);
+  EXPECT_NE(out.find("noeq.tir:4: expected KEY = value"), std::string::npos) << out;
+  // A scenario whose vehicle uses the truncated tyre fails the same way.
+  Write(dir + "/car.json", R"({"type": "lksim_vehicle", "name": "c", "source": "test", "mass_kg": 1200,
+    "yaw_inertia_kgm2": 1500, "cg_to_front_axle_m": 1, "cg_to_rear_axle_m": 1.5, "track_front_m": 1.4,
+    "track_rear_m": 1.4, "cg_height_m": 0.5, "wheel_inertia_front_kgm2": 1, "wheel_inertia_rear_kgm2": 1,
+    "steering_ratio": 16, "max_drive_torque_nm": 2000, "tyre_front": "trunc.tir", "tyre_rear": "trunc.tir"})");
+  Write(dir + "/s.json", R"({"duration_s": 1, "dt_s": 0.005, "vehicle": {"file": "car.json", "speed_kmh": 50}, "road": {"friction": 1}})");
+  ExpectBadInput(dir + "/s.json", "trunc.tir: PCY1");
+}
+
+TEST(BadInput, NumericalBlowUpStopsWithDiagnostic) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  const int rc = RunCommand(Lksim() + " run iso7401_step_steer --set vehicle.params.yaw_inertia_kgm2=0.001 --csv " +
+                                dir + "/a.csv --summary " + dir + "/a.json", &out);
+  EXPECT_EQ(rc, 3) << out;
+  EXPECT_NE(out.find("non-finite at t = "), std::string::npos) << out;
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(BadInput, UnknownCommandAndOption) {
+  std::string out;
+  EXPECT_EQ(RunCommand(Lksim() + " frobnicate", &out), 2);
+  EXPECT_EQ(RunCommand(Lksim() + " run --bogus", &out), 2);
+  EXPECT_NE(out.find("unknown option --bogus"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace lksim
