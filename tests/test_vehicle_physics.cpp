@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstring>
 
 #include "io/scenario_loader.h"
@@ -154,6 +155,74 @@ TEST(VehiclePhysics, NonFiniteStateStopsTheRunWithItsName) {
     EXPECT_FALSE(e.variable.empty());
     EXPECT_NE(std::string(e.what()).find(e.variable), std::string::npos);
   }
+}
+
+}  // namespace
+}  // namespace lksim
+
+namespace lksim {
+namespace {
+
+// Model-notes check 2: in the linear range the step-steer yaw-rate response
+// matches the linear 2-DOF single-track model (same mass, inertia, a, b and
+// Cf, Cr = 2|Kya| at the static loads), driven by the same input.
+TEST(VehiclePhysics, StepSteerMatchesLinearSingleTrackInLinearRange) {
+  const double kmh = 80;  // with 0.3 deg, ay ~ 0.9 m/s^2: linear tyres
+  const Scenario sc = LoadScenario("iso7401_step_steer", {"steer.amplitude_deg=0.3"});
+  const auto pos = RunRows("iso7401_step_steer", {"steer.amplitude_deg=0.3"});
+  const auto neg = RunRows("iso7401_step_steer", {"steer.amplitude_deg=-0.3"});
+  const VehicleParams& v = sc.params.vehicle;
+  const double l = v.wheelbase_m(), a = v.cg_to_front_axle_m, b = v.cg_to_rear_axle_m;
+  const double fzf = v.mass_kg * v.gravity_mps2 * b / (2 * l), fzr = v.mass_kg * v.gravity_mps2 * a / (2 * l);
+  const double cf = 2 * std::fabs(MfCorneringStiffness(v.tyre_front, fzf));
+  const double cr = 2 * std::fabs(MfCorneringStiffness(v.tyre_rear, fzr));
+  const double u = kmh / 3.6, m = v.mass_kg, jz = v.yaw_inertia_kgm2;
+  // Linear model, states (vy, r), integrated finely with RK4.
+  auto deriv = [&](double vy, double r, double d, double* dvy, double* dr) {
+    const double af = d - (vy + a * r) / u, ar = -(vy - b * r) / u;  // SAE-style slip, positive force
+    *dvy = (cf * af + cr * ar) / m - u * r;
+    *dr = (a * cf * af - b * cr * ar) / jz;
+  };
+  double vy = 0, r = 0;
+  const double h = 1e-4;
+  std::vector<double> lin;  // yaw rate at the 100 Hz sample times
+  const int per_sample = 100;
+  for (size_t k = 0; k < pos.size(); ++k) {
+    lin.push_back(r);
+    for (int s = 0; s < per_sample; ++s) {
+      const double t = k * 0.01 + s * h;
+      const double d = sc.params.road_wheel_angle_rad.At(t + h / 2);
+      double k1v, k1r, k2v, k2r, k3v, k3r, k4v, k4r;
+      deriv(vy, r, d, &k1v, &k1r);
+      deriv(vy + h / 2 * k1v, r + h / 2 * k1r, d, &k2v, &k2r);
+      deriv(vy + h / 2 * k2v, r + h / 2 * k2r, d, &k3v, &k3r);
+      deriv(vy + h * k3v, r + h * k3r, d, &k4v, &k4r);
+      vy += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+      r += h / 6 * (k1r + 2 * k2r + 2 * k3r + k4r);
+    }
+  }
+  // The 7-DOF yaw rate, offsets cancelled by the +-delta difference.
+  std::vector<double> full;
+  for (size_t k = 0; k < pos.size(); ++k)
+    full.push_back((pos[k].vehicle.yaw_rate_radps - neg[k].vehicle.yaw_rate_radps) / 2);
+  auto peak_of = [](const std::vector<double>& x) { return *std::max_element(x.begin(), x.end()); };
+  auto rise_time = [](const std::vector<double>& x) {  // 10 % to 90 % of the final value
+    const double f = x.back();
+    double t10 = -1, t90 = -1;
+    for (size_t k = 0; k < x.size(); ++k) {
+      if (t10 < 0 && x[k] >= 0.1 * f) t10 = k * 0.01;
+      if (t90 < 0 && x[k] >= 0.9 * f) t90 = k * 0.01;
+    }
+    return t90 - t10;
+  };
+  // Tolerances: steady state and peak 3 % (as the yaw-gain test); rise time
+  // within 0.03 s; the relaxation lengths (absent from the linear model) add a
+  // lag of about sigma/u = 0.013 s.
+  EXPECT_NEAR(full.back(), lin.back(), 0.03 * lin.back());
+  EXPECT_NEAR(peak_of(full), peak_of(lin), 0.03 * peak_of(lin));
+  EXPECT_NEAR(rise_time(full), rise_time(lin), 0.03);
+  const double over_full = peak_of(full) / full.back() - 1, over_lin = peak_of(lin) / lin.back() - 1;
+  EXPECT_NEAR(over_full, over_lin, 0.02) << "overshoot";
 }
 
 }  // namespace
