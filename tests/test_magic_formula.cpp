@@ -201,3 +201,4 @@ TEST(MagicFormula, RollingRadiusAndRelaxationArePlausible) {
 
 }  // namespace
 }  // namespace lksim
+

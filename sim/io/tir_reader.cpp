@@ -1,5 +1,6 @@
 #include "io/tir_reader.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -95,6 +96,10 @@ MfParams ParseTir(const std::string& text, const std::string& file) {
     if (key.empty()) throw InputError(file, line_no, "", "missing key before '='");
     if (key == "TYRESIDE") {
       p.tyre_side = value;
+      std::string side;
+      for (char c : value)
+        if (c != '\'' && c != ' ') side += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      p.right_side = side.rfind("RIGHT", 0) == 0;
       continue;
     }
     if (key == "FITTYP") {

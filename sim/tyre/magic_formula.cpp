@@ -1,5 +1,6 @@
 #include "tyre/magic_formula.h"
 
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -14,6 +15,8 @@ constexpr double kEps = 1e-6;  // guards divisions; keeps the sign of the diviso
 double Sgn(double x) { return x < 0 ? -1.0 : 1.0; }
 double SafeDen(double x) { return std::fabs(x) < kEps ? Sgn(x) * kEps : x; }
 double Clip(double x, double lo, double hi) { return std::min(std::max(x, lo), hi); }
+// tanh(x), skipping the call where it is 1 to double precision (|x| > 19.1).
+double SmoothSign(double x) { return x > 19.5 ? 1.0 : x < -19.5 ? -1.0 : std::tanh(x); }
 // cos(atan(x)), exactly, without the two transcendental calls.
 double CosAtan(double x) { return 1.0 / std::sqrt(1.0 + x * x); }
 
@@ -92,18 +95,24 @@ double MfCorneringStiffness(const MfParams& p, double fz_n) {
 MfRelaxation MfRelaxationLengths(const MfParams& p, double fz_n) {
   const double fz = std::max(fz_n, 1.0);
   const LoadTerms l = Load(p, fz);
+  return MfRelaxationLengths(p, fz, Kxk(p, l), Kya(p, l, 0));
+}
+
+MfRelaxation MfRelaxationLengths(const MfParams& p, double fz_n, double kxk, double kya) {
+  const double fz = std::max(fz_n, 1.0);
+  const LoadTerms l = Load(p, fz);
   MfRelaxation r{0.3, 0.5};
   if (p.PTX1 != 0) {
     r.sigma_kappa_m = fz * (p.PTX1 + p.PTX2 * l.dfz) * std::exp(-p.PTX3 * l.dfz) *
                       p.UNLOADED_RADIUS / l.fz0s;
   } else if (p.LONGITUDINAL_STIFFNESS > 0) {
-    r.sigma_kappa_m = std::fabs(Kxk(p, l)) / p.LONGITUDINAL_STIFFNESS;
+    r.sigma_kappa_m = std::fabs(kxk) / p.LONGITUDINAL_STIFFNESS;
   }
   if (p.PTY1 != 0) {
     r.sigma_alpha_m = p.PTY1 * std::sin(2 * std::atan(fz / (p.PTY2 * l.fz0s))) *
                       p.UNLOADED_RADIUS * p.LFZO;
   } else if (p.LATERAL_STIFFNESS > 0) {
-    r.sigma_alpha_m = std::fabs(Kya(p, l, 0)) / p.LATERAL_STIFFNESS;
+    r.sigma_alpha_m = std::fabs(kya) / p.LATERAL_STIFFNESS;
   }
   // A near-zero length at tiny loads would make the slip states stiff.
   r.sigma_kappa_m = std::max(std::fabs(r.sigma_kappa_m), 0.02);
@@ -120,12 +129,7 @@ double MfEffectiveRollingRadius(const MfParams& p, double fz_n) {
   return r_omega - (p.FNOMIN / cz) * (p.DREFF * std::atan(p.BREFF * rho_d) + p.FREFF * rho_d);
 }
 
-bool MfIsLeftTyre(const MfParams& p) {
-  std::string side;
-  for (char c : p.tyre_side)
-    if (c != '\'' && c != ' ') side += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return side.rfind("RIGHT", 0) != 0;
-}
+bool MfIsLeftTyre(const MfParams& p) { return !p.right_side; }
 
 double MfLoadedRadius(const MfParams& p, double fz_n) {
   if (p.VERTICAL_STIFFNESS <= 0) return p.UNLOADED_RADIUS;
@@ -167,6 +171,8 @@ MfOutput MfSteadyState(const MfParams& p, const MfInput& in) {
   const double exa = std::min(1.0, p.REX1 + p.REX2 * l.dfz);
   const double gxa = Weight(bxa, p.RCX1, exa, p.RHX1, alpha + p.RHX1);
   out.fx_n = gxa * fx0;
+  out.slip_stiffness_n = kxk;
+  out.cornering_stiffness_nprad = lat0.kya;
 
   // Combined slip, lateral force.
   const double dvyk = lat.mu_y * fz * (p.RVY1 + p.RVY2 * l.dfz + p.RVY3 * gs) *
@@ -217,7 +223,7 @@ MfOutput MfSteadyState(const MfParams& p, const MfInput& in) {
               (p.QSY1 + p.QSY2 * out.fx_n / p.FNOMIN + p.QSY3 * std::fabs(v_ratio) +
                p.QSY4 * v_ratio * v_ratio * v_ratio * v_ratio +
                (p.QSY5 + p.QSY6 * fz_ratio) * gs * gs) *
-              load_term * p.LMY * std::tanh(in.vx_mps / 0.1);
+              load_term * p.LMY * SmoothSign(in.vx_mps / 0.1);
   return out;
 }
 

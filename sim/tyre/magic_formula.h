@@ -28,6 +28,8 @@ struct MfOutput {
   double fy_n = 0;   // lateral force
   double mz_nm = 0;  // self-aligning moment about z
   double my_nm = 0;  // rolling-resistance moment, opposes forward rolling (< 0 for vx > 0)
+  double slip_stiffness_n = 0;          // Kxk at this load, N (for relaxation lengths)
+  double cornering_stiffness_nprad = 0; // Kya at this load and camber, N/rad
 };
 
 // Combined-slip forces and moments. Inputs are clipped to the file's ranges.
@@ -47,6 +49,8 @@ struct MfRelaxation {
   double sigma_alpha_m = 0;
 };
 MfRelaxation MfRelaxationLengths(const MfParams& p, double fz_n);
+// The same from stiffnesses already computed at this load (MfOutput).
+MfRelaxation MfRelaxationLengths(const MfParams& p, double fz_n, double kxk_n, double kya_nprad);
 
 // Effective rolling radius Re (MF 6.1 eq. with BREFF, DREFF, FREFF), m: the
 // radius for which omega*Re is the forward speed of a free-rolling wheel.

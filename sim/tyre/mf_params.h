@@ -13,7 +13,8 @@ struct MfParams {
 #include "tyre/mf_coefficients.def"
 #undef MF_COEF
   int fittyp = 61;          // [MODEL] FITTYP: 6/21 = MF 5.2, 61 = MF 6.1, 62 = MF 6.2
-  std::string tyre_side;    // [MODEL] TYRESIDE, informational
+  std::string tyre_side;    // [MODEL] TYRESIDE as written
+  bool right_side = false;  // TYRESIDE starts with RIGHT (no TYRESIDE: a left tyre)
   std::string source_name;  // file the set was read from, for messages
 };
 

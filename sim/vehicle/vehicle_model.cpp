@@ -114,7 +114,8 @@ VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& 
     double fx = f.fx_n, fy = f.fy_n;
 
     // Transient slip: sigma * d(slip)/dt + |vx| * slip = slip velocity.
-    const MfRelaxation relax = MfRelaxationLengths(tp, fzi);
+    const MfRelaxation relax = fzi > 0 ? MfRelaxationLengths(tp, fzi, f.slip_stiffness_n, f.cornering_stiffness_nprad)
+                                       : MfRelaxationLengths(tp, fzi);
     const double vsx = vxw - re * omega;
     const double avx = std::fabs(vxw);
     d[10 + i] = (-vsx - avx * s.kappa_t[i]) / relax.sigma_kappa_m;
@@ -127,7 +128,7 @@ VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& 
 
     // Wheel spin: J * domega/dt = T_drive - T_brake * sgn(omega) - Fx * R_loaded + My.
     const double inertia = front ? p.wheel_inertia_front_kgm2 : p.wheel_inertia_rear_kgm2;
-    const double brake = u.brake_torque_nm[i] * SmoothSign(omega, 0.05);
+    const double brake = u.brake_torque_nm[i] == 0 ? 0.0 : u.brake_torque_nm[i] * SmoothSign(omega, 0.05);
     d[3 + i] = (u.drive_torque_nm[i] - brake - fx * MfLoadedRadius(tp, fzi) + f.my_nm) / inertia;
 
     // Tyre forces into the body frame.
