@@ -29,7 +29,8 @@ void WriteCsvRow(std::ostream& out, const Telemetry& t) {
   for (const Column& c : TelemetryColumns()) {
     if (!first) line += ',';
     first = false;
-    AppendNumber(line, c.value(t));
+    if (c.text) line += c.text(t);
+    else AppendNumber(line, c.value(t));
   }
   line += '\n';
   out << line;

@@ -19,6 +19,21 @@ nlohmann::json SummaryToJson(const Scenario& sc, const Summary& s) {
   j["final_yaw_rad"] = s.final_yaw_rad;
   j["final_lateral_accel_mps2"] = s.final_lateral_accel_mps2;
   j["final_yaw_rate_radps"] = s.final_yaw_rate_radps;
+  j["lane_departure"] = s.lane_departure;
+  j["first_departure_time_s"] = s.first_departure_time_s ? nlohmann::json(*s.first_departure_time_s) : nlohmann::json(nullptr);
+  j["max_abs_lateral_offset_m"] = s.max_abs_lateral_offset_m;
+  j["final_lateral_offset_m"] = s.final_lateral_offset_m;
+  j["time_in_mode_s"] = {{"assist", s.time_in_mode_s[static_cast<int>(Mode::kAssist)]},
+                         {"standby", s.time_in_mode_s[static_cast<int>(Mode::kStandby)]},
+                         {"lane_keep", s.time_in_mode_s[static_cast<int>(Mode::kLaneKeep)]}};
+  j["mode_switches"] = s.mode_switches;
+  j["lk_activations"] = s.lk_activations;
+  j["min_tlc_s"] = s.min_tlc_s;
+  j["max_abs_motor_voltage_in_standby_v"] = s.max_abs_motor_voltage_standby_v;
+  j["lane_keep_while_driver_operating"] = s.lane_keep_while_operating;
+  nlohmann::json ev = nlohmann::json::array();
+  for (const auto& e : s.events) ev.push_back({{"time_s", e.time_s}, {"event", e.what}});
+  j["events"] = ev;
   return j;
 }
 

@@ -8,6 +8,9 @@ add_library(lksim_sim STATIC
   scenario/profile.cpp
   scenario/scenario.cpp
   simulation.cpp
+  road/road.cpp
+  eps/eps_model.cpp
+  lks/tlc.cpp
   run/runner.cpp
   run/summary.cpp
   run/columns.cpp
@@ -16,6 +19,7 @@ add_library(lksim_sim STATIC
   io/text_source.cpp
   io/tir_reader.cpp
   io/vehicle_loader.cpp
+  io/eps_loader.cpp
   io/scenario_loader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
 target_include_directories(lksim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,24 +1,39 @@
 #pragma once
 // The simulation core: constant Params, a plain State, and Step().
 //
-// Order of one Step (dt_s, every integration step):
+// Order of one Step (dt_s):
 //   1. t = step_index * dt_s (no accumulated rounding).
-//   2. Open-loop inputs: the road-wheel angle profile sampled at the step's
-//      midpoint t + dt/2 (second-order accurate in dt), or Inputs.
-//   3. Controllers, at controller_rate_hz (default 100 Hz; they run on the steps
-//      where step_index is a multiple of dt-steps per period, and hold their
-//      outputs in between): the PI speed controller's front drive torque.
-//   4. Integrate the 7-DOF vehicle with transient-slip tyres over dt_s by
-//      classical RK4, inputs held over the step.
+//   2. Controller tick, when step_index is a multiple of control_every_steps
+//      (controller_rate_hz, default 100 Hz; outputs are held in between):
+//      a. sensors: torsion-bar torque; the car's pose projected on the road
+//         (station, lateral offset, heading error) and its wheel edges;
+//      b. hands-on detection (threshold + hold time) and TLC;
+//      c. coordinator: assist | lane_keep | standby (the driver always wins);
+//      d. controller: boost curve + current controller (assist), preview
+//         driver + PID (lane_keep), or nothing (standby);
+//      e. motor voltage U, clamped to the supply, held until the next tick;
+//      f. speed controller (PI on vx): front drive torques.
+//   3. Driver torque Th (or, open-loop, the road-wheel angle) sampled at the
+//      step midpoint t + dt/2.
+//   4. Integrate over dt, Strang-split:
+//      motor current half step (exact exponential, U and motor speed held);
+//      RK4 of the 7-DOF vehicle with transient-slip tyres and the EPS
+//      column (theta_s, theta_d and rates), current held;
+//      motor current half step.
 //   5. Advance step_index.
-// Observe() turns a state into Telemetry (forces at that instant); it is only
-// called for output samples, so Step itself stays cheap.
-// Step() never does I/O and never throws on numbers; callers check
-// FirstNonFinite() after a step (the runner stops there with a diagnostic).
+// Rates: everything in 4 runs every integration step; 2 at the controller
+// rate. Observe() turns a state into Telemetry and is only called for output
+// samples. Step() does no I/O; callers check FirstNonFinite() after a step.
 
 #include <cstdint>
 #include <string>
 
+#include "eps/eps_model.h"
+#include "lks/coordinator.h"
+#include "lks/detector.h"
+#include "lks/lks_params.h"
+#include "lks/pid.h"
+#include "road/road.h"
 #include "scenario/profile.h"
 #include "vehicle/vehicle_model.h"
 
@@ -32,45 +47,92 @@ struct SpeedControlParams {
   bool enabled = true;
 };
 
+// How the steering is driven.
+enum class SteeringInput {
+  kRoadWheelAngle,  // open loop: delta from a profile, no EPS (plant teaching, ISO tests)
+  kDriverTorque,    // the EPS model, driven by the driver's torque Th and the motor
+};
+
 struct Params {
   VehicleParams vehicle;
-  double dt_s = 0.002;
+  EpsParams eps;
+  LksParams lks;
+  Road road;
+  double dt_s = 0.005;
   double friction = 1.0;            // road mu relative to the tyre test surface
-  int control_every_steps = 5;      // integration steps per controller period
+  int control_every_steps = 2;      // integration steps per controller period
   SpeedControlParams speed;
-  Profile road_wheel_angle_rad;     // open-loop steering input
+  SteeringInput steering = SteeringInput::kRoadWheelAngle;
+  Profile road_wheel_angle_rad;     // kRoadWheelAngle
+  Profile driver_torque_nm;         // kDriverTorque: Th, positive steers left
+
+  double control_period_s() const { return dt_s * control_every_steps; }
 };
 
 struct State {
   std::int64_t step_index = 0;
   double time_s = 0;
   VehicleState vehicle;
+  EpsState eps;
   double speed_error_integral_m = 0;  // PI integrator of the speed controller
-  double drive_torque_front_nm = 0;   // per front wheel, as applied in the last step
+  double drive_torque_front_nm = 0;   // per front wheel, held
+  // Controller-rate values, held between ticks.
+  DetectorState detector;
+  PidState pid;
+  Mode mode = Mode::kStandby;
+  double motor_voltage_v = 0;
+  double current_error_integral_as = 0;  // current controller integrator
+  double target_current_a = 0;
+  double target_steering_wheel_angle_rad = 0;  // rate-limited target the PID follows
+  double target_rate_radps = 0;                // its rate
+  double preview_angle_rad = 0;                // the preview model's raw output
+  double tlc_s = 0;
+  bool ldw_warning = false;
+  double station_m = 0;  // the car's station on the road, also the projection hint
 };
 
 // Per-step external inputs (the interactive app); unset fields use Params.
 struct Inputs {
   bool override_road_wheel_angle = false;
   double road_wheel_angle_rad = 0;
+  bool override_driver_torque = false;
+  double driver_torque_nm = 0;
 };
 
-// What one step produced, for logs, plots and the renderer.
+// What a state shows, for logs, plots and the renderer.
 struct Telemetry {
   double time_s = 0;
   VehicleState vehicle;
   VehicleOutputs forces;
+  EpsState eps;
   double road_wheel_angle_rad = 0;
   double drive_torque_front_nm = 0;  // per front wheel
   double target_speed_mps = 0;
+  double driver_torque_nm = 0;
+  double torsion_bar_torque_nm = 0;
+  double assist_torque_nm = 0;       // motor torque at the column, Gm Ka I
+  double motor_voltage_v = 0;
+  double target_steering_wheel_angle_rad = 0;  // rate-limited target the PID follows
+  double target_rate_radps = 0;                // its rate
+  double preview_angle_rad = 0;                // the preview model's raw output
+  double tlc_s = 0;
+  Mode mode = Mode::kStandby;
+  bool driver_operating = false;
+  bool ldw_warning = false;
+  double station_m = 0;
+  double lateral_offset_m = 0;       // CG from the lane centre, left positive
+  double heading_error_rad = 0;      // body heading minus road heading
+  bool lane_departure = false;       // a wheel's outer edge is past a lane edge
+  double min_edge_margin_m = 0;      // distance of the outermost wheel edge inside its lane edge
 };
 
-// A state at t = 0: straight ahead at the target speed unless initial_speed_mps >= 0.
+// A state at t = 0: straight ahead along the road's start at the target speed
+// (or initial_speed_mps when >= 0), controllers evaluated once.
 State InitialState(const Params& p, double initial_speed_mps = -1);
 
 void Step(const Params& p, State& s, const Inputs& in = {});
 
-// The telemetry of a state: inputs and tyre forces evaluated at s.time_s.
+// The telemetry of a state: inputs, forces and road geometry at s.time_s.
 Telemetry Observe(const Params& p, const State& s, const Inputs& in = {});
 
 // Name of the first non-finite state variable, or "" when all are finite.

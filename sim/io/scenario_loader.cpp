@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "io/input_error.h"
 #include "io/json_reader.h"
 #include "io/text_source.h"
 #include "io/tir_reader.h"
+#include "io/eps_loader.h"
 #include "io/vehicle_loader.h"
 
 namespace lksim {
@@ -98,6 +100,115 @@ Profile ReadSteer(const JsonReader& r) {
   return p;
 }
 
+
+RoadSegment ReadSegment(const JsonReader& r) {
+  RoadSegment seg;
+  const std::string type = r.String("type");
+  seg.length_m = r.Number("length_m", Range{0, 1e5, true, false});
+  // Radii are signed: positive turns left. |radius| >= 10 m.
+  auto curvature_of = [&](const std::string& key) {
+    const double radius = r.Number(key, Range{-1e9, 1e9, false, false});
+    if (std::fabs(radius) < 10) r.Fail(key, "|radius| must be >= 10 m (positive turns left)");
+    return 1.0 / radius;
+  };
+  auto optional_curvature = [&](const std::string& key) {
+    if (!r.Has(key)) return 0.0;
+    const Json& j = r.Raw(key);
+    if (j.is_string() && j.get<std::string>() == "inf") return 0.0;
+    return curvature_of(key);
+  };
+  if (type == "straight") {
+    seg.kind = RoadSegment::Kind::kStraight;
+  } else if (type == "arc") {
+    seg.kind = RoadSegment::Kind::kArc;
+    seg.curvature_start_1pm = seg.curvature_end_1pm = curvature_of("radius_m");
+  } else if (type == "clothoid") {
+    seg.kind = RoadSegment::Kind::kClothoid;
+    seg.curvature_start_1pm = optional_curvature("start_radius_m");
+    seg.curvature_end_1pm = optional_curvature("end_radius_m");
+  } else {
+    const std::string near = NearestKey(type, {"straight", "arc", "clothoid"});
+    r.Fail("type", "unknown segment type '" + type + "'" +
+                       (near.empty() ? " (use straight, arc or clothoid)" : " (did you mean '" + near + "'?)"));
+  }
+  return seg;
+}
+
+// Segments chain end to start. A segment may state where it starts (x_m, y_m,
+// heading_deg); it must then be where the previous one ends, or it is a gap.
+Road ReadRoad(const JsonReader& road, const VehicleParams& v) {
+  const double car_width = std::max(v.track_front_m + v.tyre_front.WIDTH, v.track_rear_m + v.tyre_rear.WIDTH);
+  const double lane = road.Number("lane_width_m", 3.5, Range::Closed(0, 20));
+  if (lane <= car_width)
+    road.Fail("lane_width_m", "lane (" + std::to_string(lane) + " m) is not wider than the car (" +
+                                  std::to_string(car_width) + " m over the tyres)");
+  std::vector<RoadSegment> segments;
+  std::vector<std::optional<RoadPose>> stated;
+  RoadPose start;
+  if (road.Has("segments")) {
+    const Json& arr = road.Raw("segments");
+    if (!arr.is_array() || arr.empty()) road.Fail("segments", "expected a non-empty array of segments");
+    for (size_t i = 0; i < arr.size(); ++i) {
+      const JsonReader sr(arr[i], road.file(), road.PathOf("segments") + "." + std::to_string(i));
+      segments.push_back(ReadSegment(sr));
+      std::optional<RoadPose> at;
+      if (sr.Has("x_m") || sr.Has("y_m") || sr.Has("heading_deg")) {
+        RoadPose q;
+        q.x_m = sr.Number("x_m", Range::Closed(-1e7, 1e7));
+        q.y_m = sr.Number("y_m", Range::Closed(-1e7, 1e7));
+        q.heading_rad = sr.Number("heading_deg", Range::Closed(-360, 360)) * kDegToRad;
+        at = q;
+      }
+      stated.push_back(at);
+      sr.Finish();
+    }
+    if (stated.front()) start = *stated.front();
+  } else {
+    segments.push_back({RoadSegment::Kind::kStraight, 5000, 0, 0});
+    stated.push_back(std::nullopt);
+  }
+  Road built(segments, lane, start);
+  double s = 0;
+  for (size_t i = 0; i < segments.size(); ++i) {
+    if (i > 0 && stated[i]) {
+      const RoadPose end = built.PoseAt(s);
+      const double gap = std::hypot(stated[i]->x_m - end.x_m, stated[i]->y_m - end.y_m);
+      const double turn = std::fabs(WrapAngle(stated[i]->heading_rad - end.heading_rad));
+      if (gap > 1e-3 || turn > 1e-4)
+        road.Fail("segments." + std::to_string(i), "does not start where segment " + std::to_string(i - 1) +
+                                                      " ends: a gap of " + std::to_string(gap) + " m and " +
+                                                      std::to_string(turn / kDegToRad) + " deg");
+    }
+    s += segments[i].length_m;
+  }
+  return built;
+}
+
+LksParams ReadLks(const JsonReader& r, LksParams p) {
+  p.enabled = r.Bool("enabled", p.enabled);
+  p.tlc_threshold_s = r.Number("tlc_threshold_s", p.tlc_threshold_s, Range::Closed(0, 20));
+  p.tlc_horizon_s = r.Number("tlc_horizon_s", p.tlc_horizon_s, Range{0, 60, true, false});
+  if (p.tlc_horizon_s < p.tlc_threshold_s) r.Fail("tlc_horizon_s", "must not be below tlc_threshold_s");
+  p.torque_threshold_nm = r.Number("torque_threshold_nm", p.torque_threshold_nm, Range{0, 20, true, false});
+  p.hands_off_hold_s = r.Number("hands_off_hold_s", p.hands_off_hold_s, Range::Closed(0, 60));
+  p.preview_time_s = r.Number("preview_time_s", p.preview_time_s, Range{0, 10, true, false});
+  p.release_offset_m = r.Number("release_offset_m", p.release_offset_m, Range::Closed(0, 2));
+  p.release_heading_rad = r.Number("release_heading_deg", p.release_heading_rad / kDegToRad, Range::Closed(0, 20)) * kDegToRad;
+  p.max_target_rate_radps = r.Number("max_target_rate_radps", p.max_target_rate_radps, Range{0, 100, true, false});
+  p.max_target_accel_radps2 = r.Number("max_target_accel_radps2", p.max_target_accel_radps2, Range{0, 1000, true, false});
+  p.max_voltage_v = r.Number("max_voltage_v", p.max_voltage_v, Range{0, 100, true, false});
+  p.release_steering_rad = r.Number("release_steering_deg", p.release_steering_rad / kDegToRad, Range::Closed(0, 90)) * kDegToRad;
+  if (auto pid = r.OptionalObject("pid")) {
+    p.pid.kp = pid->Number("kp_v_per_rad", p.pid.kp, Range::Closed(0, 1000));
+    p.pid.ki = pid->Number("ki_v_per_rad_s", p.pid.ki, Range::Closed(0, 1000));
+    p.pid.kd = pid->Number("kd_v_s_per_rad", p.pid.kd, Range::Closed(0, 100));
+    p.pid.derivative_filter_s = pid->Number("derivative_filter_s", p.pid.derivative_filter_s, Range::Closed(0, 1));
+    pid->Finish();
+  }
+  r.Finish();
+  return p;
+}
+
 Scenario ReadScenario(const Json& doc, const SourceText& src) {
   const JsonReader r(doc, src.name, "");
   Scenario sc;
@@ -127,13 +238,46 @@ Scenario ReadScenario(const Json& doc, const SourceText& src) {
   p.speed.target_ramp_mps2 = veh.Number("speed_ramp_kmh_per_s", 0.0, Range::Closed(-50, 50)) * kKmhToMps;
   p.speed.enabled = veh.Bool("speed_control", true);
   sc.initial_speed_mps = veh.Number("initial_speed_kmh", speed_kmh, Range::Closed(0, 250)) * kKmhToMps;
+
+  sc.initial_offset_m = veh.Number("initial_offset_m", 0.0, Range::Closed(-10, 10));
+  sc.initial_heading_rad = veh.Number("initial_heading_deg", 0.0, Range::Closed(-45, 45)) * kDegToRad;
   veh.Finish();
 
   const JsonReader road = r.Object("road");
   p.friction = road.Number("friction", Range::Closed(0, 1.5));
+  p.road = ReadRoad(road, p.vehicle);
   road.Finish();
 
-  if (auto steer = r.OptionalObject("steer")) p.road_wheel_angle_rad = ReadSteer(*steer);
+  // EPS parameters: the shipped column EPS unless the scenario names another.
+  std::string eps_file = ResolveRelative(src, "../eps/column_eps.json");
+  Json eps_patch = Json::object();
+  if (auto eps = r.OptionalObject("eps")) {
+    if (eps->Has("file")) eps_file = ResolveRelative(src, eps->String("file"));
+    if (eps->Has("params")) eps_patch = eps->Raw("params");
+    if (!eps_patch.is_object()) eps->Fail("params", "expected an object of EPS-file keys");
+    eps->Finish();
+  }
+  p.eps = LoadEps(eps_file, eps_patch);
+
+  if (auto lks = r.OptionalObject("lks")) p.lks = ReadLks(*lks, p.lks);
+
+  const bool has_steer = r.Has("steer"), has_driver = r.Has("driver");
+  if (has_steer && has_driver)
+    r.Fail("steer", "give either 'steer' (open-loop road-wheel angle) or 'driver' (torque into the EPS), not both");
+  if (has_steer) {
+    p.steering = SteeringInput::kRoadWheelAngle;
+    p.road_wheel_angle_rad = ReadSteer(r.Object("steer"));
+  } else {
+    p.steering = SteeringInput::kDriverTorque;
+    if (has_driver) {
+      const JsonReader drv = r.Object("driver");
+      p.driver_torque_nm.kind = Profile::Kind::kTable;
+      p.driver_torque_nm.table = drv.Table("torque_nm", false);
+      for (const auto& [t, v] : p.driver_torque_nm.table)
+        if (std::fabs(v) > 50) drv.Fail("torque_nm", "driver torque beyond +-50 N m");
+      drv.Finish();
+    }
+  }
   r.Finish();
   return sc;
 }

@@ -17,6 +17,22 @@ const std::vector<Column>& TelemetryColumns() {
       {"lateral_accel_mps2", [](T t) { return t.forces.ay_mps2; }},
       {"target_speed_mps", [](T t) { return t.target_speed_mps; }},
       {"drive_torque_front_nm", [](T t) { return t.drive_torque_front_nm; }},
+      {"steering_wheel_angle_rad", [](T t) { return t.eps.steering_wheel_angle_rad; }},
+      {"target_steering_wheel_angle_rad", [](T t) { return t.target_steering_wheel_angle_rad; }},
+      {"driver_torque_nm", [](T t) { return t.driver_torque_nm; }},
+      {"torsion_bar_torque_nm", [](T t) { return t.torsion_bar_torque_nm; }},
+      {"assist_torque_nm", [](T t) { return t.assist_torque_nm; }},
+      {"motor_current_a", [](T t) { return t.eps.motor_current_a; }},
+      {"motor_voltage_v", [](T t) { return t.motor_voltage_v; }},
+      {"tlc_s", [](T t) { return t.tlc_s; }},
+      {"mode", nullptr, [](T t) { return ModeName(t.mode); }},
+      {"driver_operating", [](T t) { return t.driver_operating ? 1.0 : 0.0; }},
+      {"ldw_warning", [](T t) { return t.ldw_warning ? 1.0 : 0.0; }},
+      {"station_m", [](T t) { return t.station_m; }},
+      {"lateral_offset_m", [](T t) { return t.lateral_offset_m; }},
+      {"heading_error_rad", [](T t) { return t.heading_error_rad; }},
+      {"lane_departure", [](T t) { return t.lane_departure ? 1.0 : 0.0; }},
+      {"edge_margin_m", [](T t) { return t.min_edge_margin_m; }},
 #define LKSIM_WHEEL_COLUMNS(sfx, i)                                                     \
   {"wheel_speed_" sfx "_radps", [](T t) { return t.vehicle.wheel_speed_radps[i]; }},    \
       {"fz_" sfx "_n", [](T t) { return t.forces.wheel[i].fz_n; }},                      \

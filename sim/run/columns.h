@@ -13,6 +13,7 @@ namespace lksim {
 struct Column {
   std::string name;
   double (*value)(const Telemetry&);
+  const char* (*text)(const Telemetry&) = nullptr;  // set for text columns (mode)
 };
 
 const std::vector<Column>& TelemetryColumns();

@@ -14,7 +14,7 @@ Summary RunScenario(const Scenario& sc, const TelemetrySink& sink, double dt_ove
     p.dt_s = dt_override_s;
   }
   const long total_steps = std::lround(sc.duration_s / p.dt_s);
-  State s = InitialState(p, sc.initial_speed_mps);
+  State s = sc.Start(p);
   Summary sum;
   sum.scenario = sc.name;
   auto emit = [&] {

@@ -17,6 +17,28 @@ void Summary::Add(const Telemetry& t) {
   final_yaw_rad = t.vehicle.yaw_rad;
   final_lateral_accel_mps2 = t.forces.ay_mps2;
   final_yaw_rate_radps = t.vehicle.yaw_rate_radps;
+
+  max_abs_lateral_offset_m = std::max(max_abs_lateral_offset_m, std::fabs(t.lateral_offset_m));
+  final_lateral_offset_m = t.lateral_offset_m;
+  min_tlc_s = std::min(min_tlc_s, t.tlc_s);
+  if (last_time_s_ >= 0) time_in_mode_s[static_cast<int>(last_mode_)] += t.time_s - last_time_s_;
+  if (last_time_s_ >= 0 && t.mode != last_mode_) {
+    ++mode_switches;
+    if (t.mode == Mode::kLaneKeep) ++lk_activations;
+  }
+  if (last_time_s_ < 0 || t.mode != last_mode_) events.push_back({t.time_s, std::string("mode ") + ModeName(t.mode)});
+  if (t.lane_departure && !last_departed_) {
+    events.push_back({t.time_s, "departure"});
+    if (!first_departure_time_s) first_departure_time_s = t.time_s;
+  }
+  if (!t.lane_departure && last_departed_) events.push_back({t.time_s, "back_in_lane"});
+  lane_departure |= t.lane_departure;
+  if (t.mode == Mode::kStandby)
+    max_abs_motor_voltage_standby_v = std::max(max_abs_motor_voltage_standby_v, std::fabs(t.motor_voltage_v));
+  if (t.mode == Mode::kLaneKeep && t.driver_operating) lane_keep_while_operating = true;
+  last_time_s_ = t.time_s;
+  last_mode_ = t.mode;
+  last_departed_ = t.lane_departure;
 }
 
 }  // namespace lksim

@@ -1,6 +1,9 @@
 #pragma once
 // Scalar results of a run, accumulated sample by sample (the JSON summary).
+#include <array>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "simulation.h"
 
@@ -18,8 +21,29 @@ struct Summary {
   double final_x_m = 0, final_y_m = 0, final_yaw_rad = 0;
   double final_lateral_accel_mps2 = 0;
   double final_yaw_rate_radps = 0;
+  // Lane keeping.
+  bool lane_departure = false;
+  std::optional<double> first_departure_time_s;
+  double max_abs_lateral_offset_m = 0;
+  double final_lateral_offset_m = 0;
+  std::array<double, 3> time_in_mode_s{};  // indexed by Mode
+  int mode_switches = 0;
+  int lk_activations = 0;
+  double max_abs_motor_voltage_standby_v = 0;
+  bool lane_keep_while_operating = false;  // must stay false: the driver always wins
+  double min_tlc_s = 1e300;
+  struct Event {
+    double time_s;
+    std::string what;  // "mode assist", "departure", "back_in_lane"
+  };
+  std::vector<Event> events;
 
   void Add(const Telemetry& t);
+
+ private:
+  double last_time_s_ = -1;
+  Mode last_mode_ = Mode::kStandby;
+  bool last_departed_ = false;
 };
 
 }  // namespace lksim

@@ -16,10 +16,14 @@ struct Scenario {
   double output_rate_hz = 100;
   double controller_rate_hz = 100;
   double initial_speed_mps = -1;  // < 0: start at the target speed
+  double initial_offset_m = 0;    // start this far left of the lane centre
+  double initial_heading_rad = 0; // and turned this far left of the road
   Params params;
 
   // Output every N integration steps (output_rate_hz divides 1/dt_s).
   int OutputEverySteps() const;
+  // The state at t = 0: at the road's start, offset and turned as the file says.
+  State Start(const Params& p) const;
 };
 
 }  // namespace lksim

@@ -1,0 +1,51 @@
+#pragma once
+// Column-type EPS dynamics (paper eqs. 4-6, model-notes section 4):
+//
+//   Js theta_s''  = Th - K (theta_s - theta_d) - Bs theta_s'
+//   (Jd + Gm^2 Jm) theta_d'' = K (theta_s - theta_d) + Gm Ka I
+//                             - (Bd + Gm^2 Bm) theta_d' - Tr - Kc theta_d
+// Kc (centring stiffness, not in the paper's eq. 4) stands for the kingpin
+// inclination's weight-jacking moment, which returns the wheels at low speed
+// where the tyres' aligning torque is small.
+//   L I' = U - R I - KE Gm theta_d'            (|U| <= supply, |I| <= limit)
+//
+// The mechanical states join the vehicle's RK4; the current, whose time
+// constant L/R (~1 ms) is far below any step we use, is advanced by its exact
+// exponential solution with U and the motor speed held (see StepCurrent).
+
+#include "eps/eps_params.h"
+
+namespace lksim {
+
+struct EpsState {
+  double steering_wheel_angle_rad = 0;     // theta_s
+  double steering_wheel_rate_radps = 0;
+  double lower_column_angle_rad = 0;       // theta_d (= steering ratio * road-wheel angle)
+  double lower_column_rate_radps = 0;
+  double motor_current_a = 0;              // I
+};
+
+struct EpsMechDerivative {
+  double d_theta_s, d_omega_s, d_theta_d, d_omega_d;
+};
+
+// Mechanical derivative for driver torque Th and road torque Tr at the column
+// (Tr > 0 resists positive theta_d), with the current held.
+EpsMechDerivative EpsDerivative(const EpsParams& p, const EpsState& s, double driver_torque_nm,
+                                double road_torque_nm);
+
+// Advances the motor current over dt_s exactly for the held voltage and motor
+// speed, then applies the current limit. Returns the new current.
+double StepCurrent(const EpsParams& p, double current_a, double voltage_v, double lower_rate_radps,
+                   double dt_s);
+
+inline double TorsionBarTorque(const EpsParams& p, const EpsState& s) {
+  return p.torsion_bar_stiffness_nmprad * (s.steering_wheel_angle_rad - s.lower_column_angle_rad);
+}
+
+// Assist torque at the column (motor torque times Gm) for the current.
+inline double AssistTorque(const EpsParams& p, double current_a) {
+  return p.worm_gear_ratio * p.motor_torque_constant_nmpa * current_a;
+}
+
+}  // namespace lksim
