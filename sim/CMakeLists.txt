@@ -11,6 +11,7 @@ add_library(lksim_sim STATIC
   road/road.cpp
   eps/eps_model.cpp
   lks/tlc.cpp
+  lks/preview.cpp
   run/runner.cpp
   run/summary.cpp
   run/columns.cpp

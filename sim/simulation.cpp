@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lks/assist.h"
+#include "lks/preview.h"
 #include "lks/tlc.h"
 
 namespace lksim {
@@ -92,17 +93,10 @@ double Tlc(const Params& p, const VehicleState& v, const RoadView& r) {
   return TimeToLaneCrossing(in);
 }
 
-// Guo's single-point preview (paper eq. 3) in road coordinates: the bracket
-// f(t+T) - y(t) - T y'(t) is minus the lateral offset from the centreline of
-// the point the car reaches in T on its present velocity.
-double PreviewSteeringWheelAngle(const Params& p, const VehicleState& v, double station) {
-  const double c = std::cos(v.yaw_rad), s = std::sin(v.yaw_rad);
-  const double vx = c * v.vx_mps - s * v.vy_mps, vy = s * v.vx_mps + c * v.vy_mps;
-  const double t = p.lks.preview_time_s;
-  const double speed = std::hypot(vx, vy);
-  const double d = std::max(speed * t, p.lks.min_preview_distance_m);
-  const RoadPoint ahead = p.road.Project(v.x_m + t * vx, v.y_m + t * vy, std::max(0.0, station + speed * t));
-  return -2.0 * p.vehicle.steering_ratio * p.vehicle.wheelbase_m() * ahead.lateral_offset_m / (d * d);
+double Preview(const Params& p, const State& s) {
+  const PreviewParams pp{p.vehicle.steering_ratio, p.vehicle.wheelbase_m(), p.lks.preview_time_s,
+                         p.lks.min_preview_distance_m};
+  return PreviewSteeringWheelAngle(pp, p.road, s.vehicle, s.station_m);
 }
 
 void ControllerTick(const Params& p, State& s) {
@@ -116,11 +110,15 @@ void ControllerTick(const Params& p, State& s) {
     const EpsParams& e = p.eps;
     UpdateDetector(s.detector, TorsionBarTorque(e, s.eps), p.lks.torque_threshold_nm,
                    p.lks.hands_off_hold_s, dt);
-    const double preview = PreviewSteeringWheelAngle(p, s.vehicle, s.station_m);
+    const double preview = Preview(p, s);
     const Mode mode = DecideMode(p.lks, s.mode, s.detector.operating, s.tlc_s, road.cg.lateral_offset_m,
                                  road.heading_error_rad, preview);
     if (mode != s.mode) {
       s.pid = PidState{};
+      // Bumpless transfer: the PID's integrator starts the voltage where the
+      // previous mode left it, so the current (and the free steering wheel on
+      // its lightly damped torsion bar) gets no step.
+      if (mode == Mode::kLaneKeep && p.lks.pid.ki > 0) s.pid.integral = s.motor_voltage_v / p.lks.pid.ki;
       s.current_error_integral_as = 0;
       // Bumpless entry: the target starts at the present angle.
       s.target_steering_wheel_angle_rad = s.eps.steering_wheel_angle_rad;

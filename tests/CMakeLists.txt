@@ -4,7 +4,9 @@ add_executable(lksim_tests
   test_helpers.cpp
   test_magic_formula.cpp
   test_vehicle_physics.cpp
-  test_cli.cpp)
+  test_cli.cpp
+  test_eps_lks_models.cpp
+  test_paper_cases.cpp)
 target_link_libraries(lksim_tests PRIVATE lksim_app_common GTest::gtest GTest::gtest_main)
 target_compile_definitions(lksim_tests PRIVATE
   LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -18,7 +18,9 @@ inline void UpdateDetector(DetectorState& d, double torsion_bar_nm, double thres
     d.operating = true;
   } else {
     d.below_for_s += dt_s;
-    d.operating = d.below_for_s <= hold_s;
+    // "More than the hold time": 1 ns slack so that sums of dt that should
+    // equal the hold exactly do not flip on rounding.
+    d.operating = d.below_for_s <= hold_s + 1e-9;
   }
 }
 
