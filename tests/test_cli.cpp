@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "test_helpers.h"
@@ -194,6 +197,130 @@ TEST(BadInput, UnknownCommandAndOption) {
   EXPECT_EQ(RunCommand(Lksim() + " frobnicate", &out), 2);
   EXPECT_EQ(RunCommand(Lksim() + " run --bogus", &out), 2);
   EXPECT_NE(out.find("unknown option --bogus"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace lksim
+
+namespace lksim {
+namespace {
+
+// Issue 3's inputs: unphysical values, each a one-line error with exit 2.
+TEST(BadInput, LaneKeepingKeys) {
+  ExpectBadInput("paper_case1_straight --set lks.tlc_threshold_s=-1", "lks.tlc_threshold_s: out of range");
+  ExpectBadInput("paper_case1_straight --set lks.torque_threshold_nm=-0.5", "lks.torque_threshold_nm: out of range");
+  ExpectBadInput("paper_case1_straight --set lks.hands_off_hold_s=-0.1", "lks.hands_off_hold_s: out of range");
+  ExpectBadInput("paper_case1_straight --set lks.preview_time_s=0", "lks.preview_time_s: out of range");
+  ExpectBadInput("paper_case1_straight --set lks.enabled=maybe", "lks.enabled: expected true or false");
+  ExpectBadInput("paper_case1_straight --set lks.tlc_treshold_s=2", "did you mean 'tlc_threshold_s'");
+  ExpectBadInput("paper_case1_straight --set \"driver.torque_nm=[[0,0],[2,1],[1,0]]\"", "times must increase");
+  ExpectBadInput("paper_case1_straight --set \"driver.torque_nm=[[0,0],[1]]\"", "expected [time_s, value]");
+  ExpectBadInput("paper_case1_straight --set road.lane_width_m=1.5", "road.lane_width_m: lane (1.5");
+  ExpectBadInput("paper_case1_straight --set road.segments.0.length_m=0", "road.segments.0.length_m: out of range");
+  ExpectBadInput("hil_case2 --set road.segments.2.radius_m=5", "road.segments.2.radius_m: |radius| must be >= 10 m");
+  ExpectBadInput("paper_case1_straight --set road.segments.0.type=arcc", "did you mean 'arc'");
+  ExpectBadInput("paper_case1_straight --set steer.type=step --set steer.amplitude_deg=1", "not both");
+  ExpectBadInput("paper_case1_straight --set eps.params.motor_resistance_ohm=0", "motor_resistance_ohm: out of range");
+}
+
+TEST(BadInput, RoadWithAGap) {
+  const std::string dir = test::TempDir() + "_in";
+  fs::create_directories(dir);
+  Write(dir + "/gap.json", std::string(R"({"duration_s": 1, "dt_s": 0.01,
+    "vehicle": {"file": ")" LKSIM_SOURCE_DIR R"(/assets/vehicles/compact_car.json", "speed_kmh": 20},
+    "road": {"friction": 0.9, "segments": [
+      {"type": "straight", "length_m": 50},
+      {"type": "straight", "length_m": 50, "x_m": 52, "y_m": 0, "heading_deg": 0}]}})"));
+  ExpectBadInput(dir + "/gap.json", "road.segments.1: does not start where segment 0 ends: a gap of 2");
+  // The same file with the right start point is fine.
+  Write(dir + "/ok.json", std::string(R"({"duration_s": 1, "dt_s": 0.01,
+    "vehicle": {"file": ")" LKSIM_SOURCE_DIR R"(/assets/vehicles/compact_car.json", "speed_kmh": 20},
+    "road": {"friction": 0.9, "segments": [
+      {"type": "straight", "length_m": 50},
+      {"type": "straight", "length_m": 50, "x_m": 50, "y_m": 0, "heading_deg": 0}]}})"));
+  std::string out;
+  EXPECT_EQ(RunCommand(Lksim() + " run " + dir + "/ok.json --quiet --csv " + dir + "/o.csv --summary " + dir + "/o.json", &out), 0) << out;
+}
+
+TEST(Cli, PaperCaseColumnsAndSummary) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  ASSERT_EQ(RunCommand(Lksim() + " run paper_case1_straight --csv " + dir + "/a.csv --summary " + dir + "/a.json", &out), 0) << out;
+  const std::string csv = ReadFile(dir + "/a.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  for (const char* col : {"steering_wheel_angle_rad", "target_steering_wheel_angle_rad", "driver_torque_nm",
+                          "torsion_bar_torque_nm", "assist_torque_nm", "motor_current_a", "motor_voltage_v", "tlc_s",
+                          "mode", "driver_operating", "ldw_warning", "lateral_offset_m", "heading_error_rad",
+                          "lane_departure"})
+    EXPECT_NE(header.find(std::string(",") + col + ","), std::string::npos) << col;
+  EXPECT_NE(csv.find(",lane_keep,"), std::string::npos);
+  EXPECT_NE(csv.find(",assist,"), std::string::npos);
+  EXPECT_NE(csv.find(",standby,"), std::string::npos);
+  const auto j = nlohmann::json::parse(ReadFile(dir + "/a.json"));
+  for (const char* key : {"lane_departure", "first_departure_time_s", "max_abs_lateral_offset_m", "time_in_mode_s",
+                          "mode_switches", "lk_activations", "final_lateral_offset_m"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["lane_departure"], false);
+  EXPECT_TRUE(j["first_departure_time_s"].is_null());
+  for (const char* m : {"assist", "standby", "lane_keep"}) EXPECT_TRUE(j["time_in_mode_s"].contains(m)) << m;
+  // Disabled: a departure, with its time.
+  ASSERT_EQ(RunCommand(Lksim() + " run paper_case1_straight --set lks.enabled=false --quiet --csv " + dir + "/b.csv --summary " + dir + "/b.json", &out), 0);
+  const auto k = nlohmann::json::parse(ReadFile(dir + "/b.json"));
+  EXPECT_EQ(k["lane_departure"], true);
+  EXPECT_GT(k["first_departure_time_s"].get<double>(), 4.3);
+}
+
+// Scenario regression (esmini style): chosen rows and the event list of each
+// shipped paper case against tests/regression/*.json. Tolerances: 1e-6 in
+// values and one output sample (0.01 s) in event times, loose enough for
+// another compiler's rounding, tight enough to catch any model change.
+// LKSIM_UPDATE_REGRESSION=1 rewrites the expectations.
+TEST(Regression, PaperCasesMatchRecordedRowsAndEvents) {
+  const bool update = std::getenv("LKSIM_UPDATE_REGRESSION") != nullptr;
+  for (const char* name : {"paper_case1_straight", "paper_case2_curve", "hil_case1", "hil_case2"}) {
+    const std::string dir = test::TempDir();
+    std::string out;
+    ASSERT_EQ(RunCommand(Lksim() + " run " + name + " --quiet --csv " + dir + "/a.csv --summary " + dir + "/a.json", &out), 0) << out;
+    const auto summary = nlohmann::json::parse(ReadFile(dir + "/a.json"));
+    // Rows at 5, 10, 15 and 20 s: the columns that tell the story.
+    std::istringstream csv(ReadFile(dir + "/a.csv"));
+    std::string line;
+    std::getline(csv, line);
+    std::vector<std::string> header;
+    for (std::stringstream hs(line); std::getline(hs, line, ',');) header.push_back(line);
+    nlohmann::json rows = nlohmann::json::object();
+    while (std::getline(csv, line)) {
+      std::vector<std::string> cells;
+      for (std::stringstream ls(line); std::getline(ls, line, ',');) cells.push_back(line);
+      const double t = std::stod(cells[0]);
+      for (double want : {5.0, 10.0, 15.0, 20.0}) {
+        if (std::fabs(t - want) > 1e-9) continue;
+        nlohmann::json row;
+        for (size_t c = 0; c < header.size(); ++c)
+          for (const char* keep : {"x_m", "y_m", "lateral_offset_m", "steering_wheel_angle_rad", "motor_current_a", "tlc_s"})
+            if (header[c] == keep) row[keep] = std::stod(cells[c]);
+        rows[std::to_string(static_cast<int>(want))] = row;
+      }
+    }
+    const nlohmann::json actual = {{"rows", rows}, {"events", summary["events"]}};
+    const std::string path = std::string(LKSIM_SOURCE_DIR "/tests/regression/") + name + ".json";
+    if (update) {
+      fs::create_directories(LKSIM_SOURCE_DIR "/tests/regression");
+      std::ofstream(path) << actual.dump(2) << "\n";
+      continue;
+    }
+    ASSERT_TRUE(fs::exists(path)) << path << " missing: run with LKSIM_UPDATE_REGRESSION=1";
+    const auto expected = nlohmann::json::parse(ReadFile(path));
+    for (auto it = expected["rows"].begin(); it != expected["rows"].end(); ++it)
+      for (auto kv = it.value().begin(); kv != it.value().end(); ++kv)
+        EXPECT_NEAR(actual["rows"][it.key()][kv.key()].get<double>(), kv.value().get<double>(), 1e-6)
+            << name << " t=" << it.key() << " " << kv.key();
+    ASSERT_EQ(actual["events"].size(), expected["events"].size()) << name << ": " << actual["events"].dump();
+    for (size_t i = 0; i < expected["events"].size(); ++i) {
+      EXPECT_EQ(actual["events"][i]["event"], expected["events"][i]["event"]) << name;
+      EXPECT_NEAR(actual["events"][i]["time_s"].get<double>(), expected["events"][i]["time_s"].get<double>(), 0.0100001) << name;
+    }
+  }
 }
 
 }  // namespace
