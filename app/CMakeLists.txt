@@ -8,5 +8,6 @@ add_library(lksim_app_common STATIC
 target_include_directories(lksim_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lksim_app_common PUBLIC lksim_sim)
 
-add_executable(lksim lksim_main.cpp cmd_run.cpp cmd_tyre.cpp cmd_bench.cpp)
+add_executable(lksim lksim_main.cpp cmd_run.cpp cmd_tyre.cpp cmd_bench.cpp cmd_sweep.cpp)
+target_link_libraries(lksim PRIVATE Threads::Threads)
 target_link_libraries(lksim PRIVATE lksim_app_common)

@@ -19,15 +19,24 @@ const char* kHelp = R"(usage: lksim bench [SCENARIO]... [--repeat N] [--set PATH
 For each scenario (default: every shipped one) prints JSON with
   real_time_factor   simulated seconds per wall-clock second, median of N runs
                      (default 5), single thread, no output written
-  max_lateral_position_error_m
-                     max |y - y_ref| over the output samples, where y_ref is the
-                     same scenario at a 10x finer step
+  max_lateral_position_error_m, max_lateral_offset_error_m
+                     max |y - y_ref| and max |offset - offset_ref| over the
+                     output samples, the reference being the same scenario at a
+                     10x finer step
 )";
 
-std::vector<double> LateralTrace(const Scenario& sc, double dt) {
-  std::vector<double> y;
-  RunScenario(sc, [&](const Telemetry& t) { y.push_back(t.vehicle.y_m); }, dt);
-  return y;
+// Max |a - b| of the lateral position y and of the lateral offset from the
+// lane centre, between the scenario at dt and at dt/10.
+std::pair<double, double> AccuracyAgainstFinerStep(const Scenario& sc) {
+  std::vector<std::pair<double, double>> coarse, fine;
+  RunScenario(sc, [&](const Telemetry& t) { coarse.emplace_back(t.vehicle.y_m, t.lateral_offset_m); });
+  RunScenario(sc, [&](const Telemetry& t) { fine.emplace_back(t.vehicle.y_m, t.lateral_offset_m); }, sc.params.dt_s / 10);
+  double ey = 0, ee = 0;
+  for (size_t i = 0; i < std::min(coarse.size(), fine.size()); ++i) {
+    ey = std::max(ey, std::fabs(coarse[i].first - fine[i].first));
+    ee = std::max(ee, std::fabs(coarse[i].second - fine[i].second));
+  }
+  return {ey, ee};
 }
 
 }  // namespace
@@ -53,10 +62,7 @@ int CmdBench(const Args& args) {
       rtf.push_back(sc.duration_s / std::max(wall, 1e-9));
     }
     std::sort(rtf.begin(), rtf.end());
-    const auto y = LateralTrace(sc, sc.params.dt_s);
-    const auto y_ref = LateralTrace(sc, sc.params.dt_s / 10);
-    double err = 0;
-    for (size_t i = 0; i < std::min(y.size(), y_ref.size()); ++i) err = std::max(err, std::fabs(y[i] - y_ref[i]));
+    const auto [err, offset_err] = AccuracyAgainstFinerStep(sc);
     out.push_back({{"scenario", sc.name},
                    {"dt_s", sc.params.dt_s},
                    {"duration_s", sc.duration_s},
@@ -64,7 +70,9 @@ int CmdBench(const Args& args) {
                    {"real_time_factor", rtf[rtf.size() / 2]},
                    {"real_time_factor_min", rtf.front()},
                    {"real_time_factor_max", rtf.back()},
-                   {"max_lateral_position_error_m", err}});
+                   {"coupled_eps_model", sc.params.steering == SteeringInput::kDriverTorque},
+                   {"max_lateral_position_error_m", err},
+                   {"max_lateral_offset_error_m", offset_err}});
   }
   std::cout << out.dump(2) << "\n";
   return 0;

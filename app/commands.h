@@ -12,5 +12,6 @@ int CmdRun(const Args& args);
 int CmdTyre(const Args& args);
 int CmdBench(const Args& args);
 int CmdList(const Args& args);
+int CmdSweep(const Args& args);
 
 }  // namespace lksim

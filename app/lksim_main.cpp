@@ -18,6 +18,7 @@ commands:
   run     run a scenario, write a CSV trace and a JSON summary
   tyre    evaluate a Magic Formula .tir file at one point or along a sweep
   bench   measure the real-time factor of the shipped scenarios
+  sweep   run a scenario over a grid of --set values, in parallel
   list    list the shipped scenarios
 
 `lksim COMMAND --help` describes each command. Exit codes: 0 success,
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
     if (cmd == "tyre") return lksim::CmdTyre(args);
     if (cmd == "bench") return lksim::CmdBench(args);
     if (cmd == "list") return lksim::CmdList(args);
+    if (cmd == "sweep") return lksim::CmdSweep(args);
     std::cerr << "lksim: error: unknown command '" << cmd << "' (see lksim --help)\n";
     return 2;
   } catch (const lksim::InputError& e) {

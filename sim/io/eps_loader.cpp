@@ -6,13 +6,9 @@
 namespace lksim {
 
 EpsParams LoadEps(const std::string& path, const Json& patch) {
-  const SourceText src = ReadSource(path);
-  Json doc = ParseJsonText(src.text, src.name);
-  if (!doc.is_object()) throw InputError(src.name, 0, "<top level>", "expected a JSON object");
-  doc.merge_patch(patch);
-  const JsonReader r(doc, src.name, "");
-  if (r.String("type", "") != "lksim_eps")
-    r.Fail("type", "not an lksim EPS file (expected \"type\": \"lksim_eps\")");
+  const ParameterFile f = ReadParameterFile(path, patch, "lksim_eps");
+  const JsonReader r(f.doc, f.src.name, "");
+  r.String("type");
   EpsParams e;
   e.name = r.String("name");
   e.source = r.String("source");

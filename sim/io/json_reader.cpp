@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "io/input_error.h"
+#include "io/text_source.h"
 
 namespace lksim {
 namespace {
@@ -50,6 +51,17 @@ Json ParseJsonText(const std::string& text, const std::string& file) {
     const auto pos = what.find("] ");
     throw InputError(file, 0, "", "malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
   }
+}
+
+ParameterFile ReadParameterFile(const std::string& path, const Json& patch, const std::string& type) {
+  ParameterFile f{ReadSource(path), {}};
+  f.doc = ParseJsonText(f.src.text, f.src.name);
+  if (!f.doc.is_object()) throw InputError(f.src.name, 0, "<top level>", "expected a JSON object");
+  f.doc.merge_patch(patch);
+  const auto it = f.doc.find("type");
+  if (it == f.doc.end() || !it->is_string() || it->get<std::string>() != type)
+    throw InputError(f.src.name, 0, "type", "not an " + type + " file (expected \"type\": \"" + type + "\")");
+  return f;
 }
 
 std::string NearestKey(const std::string& key, const std::vector<std::string>& known) {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "io/text_source.h"
+
 namespace lksim {
 
 using Json = nlohmann::json;
@@ -53,6 +55,15 @@ class JsonReader {
   std::string file_, path_;
   mutable std::set<std::string> known_;
 };
+
+// A parameter file (vehicle, EPS): read, parsed as a JSON object, `patch`
+// merged in (RFC 7386, so nested keys can be overridden), and its "type"
+// checked against `type`. The caller reads it with a JsonReader on `doc`.
+struct ParameterFile {
+  SourceText src;  // its name, and where relative paths inside it resolve from
+  Json doc;
+};
+ParameterFile ReadParameterFile(const std::string& path, const Json& patch, const std::string& type);
 
 // The known key nearest to `key` by edit distance, or "" if none is close.
 std::string NearestKey(const std::string& key, const std::vector<std::string>& known);

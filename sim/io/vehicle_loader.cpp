@@ -7,14 +7,9 @@
 namespace lksim {
 
 VehicleParams LoadVehicle(const std::string& path, const Json& patch) {
-  const SourceText src = ReadSource(path);
-  Json doc = ParseJsonText(src.text, src.name);
-  if (!doc.is_object()) throw InputError(src.name, 0, "<top level>", "expected a JSON object");
-  for (auto it = patch.begin(); it != patch.end(); ++it) doc[it.key()] = it.value();
-
-  const JsonReader r(doc, src.name, "");
-  if (r.String("type", "") != "lksim_vehicle")
-    r.Fail("type", "not an lksim vehicle file (expected \"type\": \"lksim_vehicle\")");
+  const ParameterFile f = ReadParameterFile(path, patch, "lksim_vehicle");
+  const JsonReader r(f.doc, f.src.name, "");
+  r.String("type");
   VehicleParams v;
   v.name = r.String("name");
   v.source = r.String("source");
@@ -30,8 +25,8 @@ VehicleParams LoadVehicle(const std::string& path, const Json& patch) {
   v.wheel_inertia_rear_kgm2 = r.Number("wheel_inertia_rear_kgm2", pos);
   v.steering_ratio = r.Number("steering_ratio", Range{1, 50, false, false});
   v.max_drive_torque_nm = r.Number("max_drive_torque_nm", pos);
-  v.tyre_front_file = ResolveRelative(src, r.String("tyre_front"));
-  v.tyre_rear_file = ResolveRelative(src, r.String("tyre_rear"));
+  v.tyre_front_file = ResolveRelative(f.src, r.String("tyre_front"));
+  v.tyre_rear_file = ResolveRelative(f.src, r.String("tyre_rear"));
   r.Finish();
   v.tyre_front = LoadTir(v.tyre_front_file);
   v.tyre_rear = v.tyre_rear_file == v.tyre_front_file ? v.tyre_front : LoadTir(v.tyre_rear_file);
