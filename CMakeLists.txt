@@ -18,6 +18,7 @@ find_package(Threads REQUIRED)
 
 include(cmake/EmbedAssets.cmake)
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(app)
 
 enable_testing()

@@ -13,5 +13,8 @@ int CmdTyre(const Args& args);
 int CmdBench(const Args& args);
 int CmdList(const Args& args);
 int CmdSweep(const Args& args);
+int CmdRender(const Args& args);
+int CmdFigure(const Args& args);
+int CmdImgdiff(const Args& args);
 
 }  // namespace lksim

@@ -19,6 +19,9 @@ commands:
   tyre    evaluate a Magic Formula .tir file at one point or along a sweep
   bench   measure the real-time factor of the shipped scenarios
   sweep   run a scenario over a grid of --set values, in parallel
+  render  offscreen frames: a PNG at a time, an MP4, or a PNG sequence
+  figure  a paper-style figure of a run (PNG)
+  imgdiff compare two PNG images (visual regression checks)
   list    list the shipped scenarios
 
 `lksim COMMAND --help` describes each command. Exit codes: 0 success,
@@ -41,6 +44,9 @@ int main(int argc, char** argv) {
     if (cmd == "bench") return lksim::CmdBench(args);
     if (cmd == "list") return lksim::CmdList(args);
     if (cmd == "sweep") return lksim::CmdSweep(args);
+    if (cmd == "render") return lksim::CmdRender(args);
+    if (cmd == "figure") return lksim::CmdFigure(args);
+    if (cmd == "imgdiff") return lksim::CmdImgdiff(args);
     std::cerr << "lksim: error: unknown command '" << cmd << "' (see lksim --help)\n";
     return 2;
   } catch (const lksim::InputError& e) {

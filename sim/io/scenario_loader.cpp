@@ -168,6 +168,11 @@ Road ReadRoad(const JsonReader& road, const VehicleParams& v) {
     stated.push_back(std::nullopt);
   }
   Road built(segments, lane, start);
+  for (const char* side : {"left_edge", "right_edge"}) {
+    const std::string style = road.String(side, "solid");
+    if (style != "solid" && style != "dashed") road.Fail(side, "expected \"solid\" or \"dashed\", got '" + style + "'");
+    (std::string(side) == "left_edge" ? built.markings.left_dashed : built.markings.right_dashed) = style == "dashed";
+  }
   double s = 0;
   for (size_t i = 0; i < segments.size(); ++i) {
     if (i > 0 && stated[i]) {

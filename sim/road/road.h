@@ -30,6 +30,12 @@ struct RoadPoint {  // a ground point in road coordinates
   double curvature_1pm = 0;   // centreline curvature at the station
 };
 
+// How the lane's edges are painted (for the renderer; no effect on the model).
+struct LaneMarkings {
+  bool left_dashed = false;   // a dashed left edge: a neighbouring lane lies beyond it
+  bool right_dashed = false;
+};
+
 class Road {
  public:
   Road() = default;
@@ -38,6 +44,7 @@ class Road {
 
   double lane_width_m() const { return lane_width_m_; }
   double length_m() const { return length_m_; }
+  LaneMarkings markings;
   const std::vector<RoadSegment>& segments() const { return segments_; }
 
   RoadPose PoseAt(double station_m) const;

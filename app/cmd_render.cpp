@@ -1,0 +1,197 @@
+// `lksim render` and `lksim figure`: offscreen pictures through OSMesa and the
+// same renderer and HUD code as the window.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "atomic_file.h"
+#include "cli_args.h"
+#include "commands.h"
+#include "io/scenario_loader.h"
+#include "osmesa_context.h"
+#include "render/frame.h"
+#include "render/hud.h"
+#include "run/runner.h"
+#include "video_writer.h"
+
+namespace lksim {
+namespace {
+
+const char* kRenderHelp = R"(usage: lksim render [SCENARIO] --png FILE --at T [options]
+       lksim render [SCENARIO] --video FILE.mp4 [--fps N] [options]
+       lksim render [SCENARIO] --frames DIR [--fps N] [options]
+
+Renders the scenario (default paper_case1_straight) offscreen, no display
+needed: one frame at simulated time T, an H.264 MP4 through ffmpeg, or a
+numbered PNG sequence (DIR/frame_00000.png, ...).
+  --size WxH          frame size (default 1280x720)
+  --camera chase|top  chase view (default) or top-down view of the lane
+  --top-width M       top view: metres across the image (default 60)
+  --fps N             video and frames: frames per simulated second (default 30)
+  --no-hud            the 3D view alone
+  --set PATH=VALUE    scenario overrides, as for lksim run
+Files appear whole or not at all. A blank frame or an unusable GL context is
+an error.
+)";
+
+const char* kFigureHelp = R"(usage: lksim figure [SCENARIO] --png FILE [--size WxH] [--set PATH=VALUE]...
+
+A paper-style figure of the whole run, drawn offscreen by the renderer's HUD
+code: stacked time plots of the steering-wheel angle (actual and target), TLC
+with its threshold, and the motor voltage, over the mode band (like the
+paper's Figs. 9, 11, 14, 16), beside the centroid's trajectory between the
+lane boundaries (Figs. 10, 12, 13, 15). Default size 1600x1000.
+)";
+
+void ParseSize(const CliArgs& a, int def_w, int def_h, int* w, int* h) {
+  *w = def_w;
+  *h = def_h;
+  if (const auto s = a.Value("--size")) {
+    if (std::sscanf(s->c_str(), "%dx%d", w, h) != 2 || *w < 16 || *h < 16 || *w > 8192 || *h > 8192)
+      throw UsageError{"--size must be WxH with 16..8192 pixels, got '" + *s + "'"};
+    if (*w % 2 || *h % 2) throw UsageError{"--size: width and height must be even (H.264, yuv420p)"};
+  }
+}
+
+std::string ScenarioPath(const CliArgs& a) {
+  if (a.positionals().size() > 1) throw UsageError{"expected at most one scenario"};
+  return a.positionals().empty() ? DefaultScenarioPath() : a.positionals()[0];
+}
+
+// Progress on stderr: a bar on a terminal, a line every 10 % otherwise.
+class Progress {
+ public:
+  explicit Progress(long total) : total_(total), tty_(isatty(2)) {}
+  void Update(long done) {
+    const int pct = static_cast<int>(100 * done / std::max(1L, total_));
+    if (tty_) {
+      const int bars = pct / 4;
+      std::fprintf(stderr, "\r[%-25s] %3d%% (%ld/%ld frames)", std::string(bars, '#').c_str(), pct, done, total_);
+      if (done == total_) std::fprintf(stderr, "\n");
+    } else if (pct / 10 != last_ / 10 || done == total_) {
+      std::fprintf(stderr, "lksim: render: %d%% (%ld/%ld frames)\n", pct, done, total_);
+    }
+    last_ = pct;
+  }
+
+ private:
+  long total_;
+  bool tty_;
+  int last_ = -1;
+};
+
+// The offscreen pipeline: context, renderer with the shipped car, ImGui.
+struct Offscreen {
+  std::unique_ptr<OsMesaContext> ctx;
+  std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<ImGuiLayer> ui;
+  Offscreen(const Params& p, int w, int h) {
+    ctx = std::make_unique<OsMesaContext>(w, h);
+    renderer = std::make_unique<Renderer>(LoadVehicleModel("assets/models/compact_car.obj", WheelHubs(p.vehicle)));
+    ui = std::make_unique<ImGuiLayer>();
+  }
+};
+
+Image Checked(Image img) {
+  if (IsUniform(img)) throw std::runtime_error("rendered a blank frame (uniform colour): the GL context is not drawing");
+  return img;
+}
+
+}  // namespace
+
+int CmdRender(const Args& args) {
+  const CliArgs a(args, {"--png", "--at", "--video", "--frames", "--fps", "--size", "--camera", "--top-width", "--set"},
+                  {"--help", "--no-hud"});
+  if (a.Has("--help")) {
+    std::cout << kRenderHelp;
+    return 0;
+  }
+  const int outputs = a.Has("--png") + a.Has("--video") + a.Has("--frames");
+  if (outputs != 1) throw UsageError{"give exactly one of --png, --video, --frames"};
+  if (a.Has("--png") && !a.Has("--at")) throw UsageError{"--png needs --at T"};
+  const Scenario sc = LoadScenario(ScenarioPath(a), a.Values("--set"));
+  FrameInput fi;
+  fi.params = &sc.params;
+  fi.hud = !a.Has("--no-hud");
+  ParseSize(a, 1280, 720, &fi.camera.width_px, &fi.camera.height_px);
+  const std::string cam = a.Value("--camera").value_or("chase");
+  if (cam != "chase" && cam != "top") throw UsageError{"--camera must be chase or top"};
+  fi.camera.kind = cam == "top" ? CameraKind::kTop : CameraKind::kChase;
+  fi.camera.top_view_width_m = static_cast<float>(a.Number("--top-width", 60));
+  if (!(fi.camera.top_view_width_m > 1)) throw UsageError{"--top-width must be > 1 m"};
+  const double fps = a.Number("--fps", 30);
+  if (!(fps > 0 && fps <= 240)) throw UsageError{"--fps must be in (0, 240]"};
+  const double at = a.Number("--at", 0);
+  if (a.Has("--png") && (at < 0 || at > sc.duration_s + 1e-9))
+    throw UsageError{"--at must be within the scenario's 0.." + std::to_string(sc.duration_s) + " s"};
+
+  // Frame times: one, or every 1/fps over the whole run.
+  std::vector<double> frame_times;
+  if (a.Has("--png")) frame_times.push_back(at);
+  else
+    for (long k = 0; k * (1.0 / fps) <= sc.duration_s + 1e-9; ++k) frame_times.push_back(k / fps);
+
+  std::unique_ptr<VideoWriter> video;
+  if (a.Has("--video")) video = std::make_unique<VideoWriter>(*a.Value("--video"), fi.camera.width_px, fi.camera.height_px, fps);
+  if (a.Has("--frames")) std::filesystem::create_directories(*a.Value("--frames"));
+  Offscreen gl(sc.params, fi.camera.width_px, fi.camera.height_px);
+
+  Params p = sc.params;
+  State s = sc.Start(p);
+  std::vector<Telemetry> history{Observe(p, s)};
+  const int every = sc.OutputEverySteps();
+  Progress progress(static_cast<long>(frame_times.size()));
+  for (size_t f = 0; f < frame_times.size(); ++f) {
+    while (s.time_s < frame_times[f] - 1e-9) {
+      Step(p, s);
+      const std::string bad = FirstNonFinite(s);
+      if (!bad.empty()) throw NumericalError(s.time_s, bad);
+      if (s.step_index % every == 0) history.push_back(Observe(p, s));
+    }
+    if (std::fabs(history.back().time_s - s.time_s) > 1e-9) history.push_back(Observe(p, s));
+    fi.history = &history;
+    fi.trail = TrailOf(history);
+    ComposeFrame(*gl.renderer, *gl.ui, fi);
+    const Image img = Checked(gl.renderer->ReadPixels());
+    if (video) video->Write(img);
+    if (a.Has("--frames")) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/frame_%05zu.png", f);
+      WriteFileAtomically(*a.Value("--frames") + name, EncodePng(img));
+    }
+    if (a.Has("--png")) WriteFileAtomically(*a.Value("--png"), EncodePng(img));
+    if (frame_times.size() > 1) progress.Update(static_cast<long>(f + 1));
+  }
+  if (video) video->Finish();
+  return 0;
+}
+
+int CmdFigure(const Args& args) {
+  const CliArgs a(args, {"--png", "--size", "--set"}, {"--help"});
+  if (a.Has("--help")) {
+    std::cout << kFigureHelp;
+    return 0;
+  }
+  if (!a.Has("--png")) throw UsageError{"--png FILE is required"};
+  const Scenario sc = LoadScenario(ScenarioPath(a), a.Values("--set"));
+  int w, h;
+  ParseSize(a, 1600, 1000, &w, &h);
+  std::vector<Telemetry> history;
+  RunScenario(sc, [&](const Telemetry& t) { history.push_back(t); });
+  Offscreen gl(sc.params, w, h);
+  gl.renderer->Resize(w, h);
+  gl.renderer->BindFramebuffer();
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.ui->BeginFrame(w, h);
+  DrawFigure(sc.params, history, w, h, sc.name + (sc.description.empty() ? "" : "  -  " + sc.description.substr(0, 90)));
+  gl.ui->EndFrame();
+  WriteFileAtomically(*a.Value("--png"), EncodePng(Checked(gl.renderer->ReadPixels())));
+  return 0;
+}
+
+}  // namespace lksim

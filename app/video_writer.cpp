@@ -1,0 +1,61 @@
+#include "video_writer.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+namespace lksim {
+
+bool FfmpegAvailable() {
+  const char* path = std::getenv("PATH");
+  if (!path) return false;
+  std::stringstream ss(path);
+  std::string dir;
+  while (std::getline(ss, dir, ':'))
+    if (!dir.empty() && access((dir + "/ffmpeg").c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+VideoWriter::VideoWriter(std::string path, int w, int h, double fps) : path_(std::move(path)), width_(w), height_(h) {
+  if (!FfmpegAvailable())
+    throw std::runtime_error("ffmpeg not found on PATH: install it (tools/setup does) or use --frames DIR");
+  const std::filesystem::path target(path_);
+  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+  tmp_ = path_ + ".tmp-" + std::to_string(getpid()) + ".mp4";
+  std::ostringstream cmd;
+  cmd << "ffmpeg -nostdin -y -loglevel error -f rawvideo -pix_fmt rgba -s " << w << "x" << h << " -r " << fps
+      << " -i - -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart '" << tmp_ << "'";
+  std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg must give an error, not kill us
+  pipe_ = popen(cmd.str().c_str(), "w");
+  if (!pipe_) throw std::runtime_error("cannot start ffmpeg");
+}
+
+VideoWriter::~VideoWriter() {
+  if (done_) return;
+  if (pipe_) pclose(pipe_);
+  std::filesystem::remove(tmp_);
+}
+
+void VideoWriter::Write(const Image& f) {
+  if (f.width != width_ || f.height != height_) throw std::runtime_error("video frame size changed");
+  if (fwrite(f.rgba.data(), 1, f.rgba.size(), pipe_) != f.rgba.size())
+    throw std::runtime_error(path_ + ": ffmpeg stopped accepting frames");
+}
+
+void VideoWriter::Finish() {
+  const int status = pclose(pipe_);
+  pipe_ = nullptr;
+  done_ = true;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::filesystem::remove(tmp_);
+    throw std::runtime_error(path_ + ": ffmpeg failed (exit status " + std::to_string(status) + ")");
+  }
+  std::filesystem::rename(tmp_, path_);
+}
+
+}  // namespace lksim

@@ -1,0 +1,166 @@
+#include "render/hud.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "render/plot.h"
+
+namespace lksim {
+namespace {
+
+constexpr float kRadToDeg = 57.2957795f;
+const ImU32 kBlue = IM_COL32(90, 170, 255, 255), kOrange = IM_COL32(255, 170, 60, 255);
+const ImU32 kRed = IM_COL32(255, 80, 70, 255), kGreen = IM_COL32(110, 220, 120, 255);
+const ImU32 kGrey = IM_COL32(200, 200, 200, 200);
+
+ImU32 ModeColor(Mode m, int alpha) {
+  switch (m) {
+    case Mode::kAssist: return IM_COL32(70, 110, 255, alpha);
+    case Mode::kLaneKeep: return IM_COL32(60, 200, 90, alpha);
+    case Mode::kStandby: return IM_COL32(120, 120, 120, alpha / 2);
+  }
+  return 0;
+}
+
+// The mode band: one rectangle per run of samples in one mode.
+std::vector<PlotBand> ModeBands(const std::vector<Telemetry>& h, size_t from, int alpha) {
+  std::vector<PlotBand> bands;
+  for (size_t i = from; i < h.size(); ++i) {
+    const float t0 = static_cast<float>(h[i].time_s);
+    const float t1 = i + 1 < h.size() ? static_cast<float>(h[i + 1].time_s) : t0;
+    if (!bands.empty() && bands.back().color == ModeColor(h[i].mode, alpha)) bands.back().x1 = t1;
+    else bands.push_back({t0, t1, ModeColor(h[i].mode, alpha)});
+  }
+  return bands;
+}
+
+PlotSeries Series(const std::vector<Telemetry>& h, size_t from, double (*f)(const Telemetry&), float scale,
+                  ImU32 color, const char* label) {
+  PlotSeries s{{}, {}, color, label};
+  for (size_t i = from; i < h.size(); ++i) {
+    s.x.push_back(static_cast<float>(h[i].time_s));
+    s.y.push_back(static_cast<float>(f(h[i])) * scale);
+  }
+  return s;
+}
+
+using T = const Telemetry&;
+
+}  // namespace
+
+void DrawHud(const Params& p, const std::vector<Telemetry>& h, int width, int height, double window_s) {
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  if (h.empty()) return;
+  const Telemetry& now = h.back();
+  const float fs = std::max(1.0f, static_cast<float>(height) / 720.0f);
+  const float t1 = static_cast<float>(std::max(now.time_s, window_s)), t0 = t1 - static_cast<float>(window_s);
+  size_t from = 0;
+  while (from < h.size() && h[from].time_s < t0) ++from;
+  const auto bands = ModeBands(h, from, 70);
+
+  // Right column: four strip charts.
+  const float col_w = 0.36f * static_cast<float>(width), gap = 6 * fs;
+  const float x0 = static_cast<float>(width) - col_w - gap, x1 = static_cast<float>(width) - gap;
+  const float chart_h = (static_cast<float>(height) - 5 * gap) / 4;
+  std::vector<PlotSpec> charts(4);
+  charts[0] = {"steering-wheel angle", "t [s]", "deg", t0, t1, 0, 0,
+               {Series(h, from, [](T t) { return t.eps.steering_wheel_angle_rad; }, kRadToDeg, kBlue, "actual"),
+                Series(h, from, [](T t) { return t.target_steering_wheel_angle_rad; }, kRadToDeg, kOrange, "target")},
+               {}, bands};
+  charts[1] = {"torque", "t [s]", "N m", t0, t1, 0, 0,
+               {Series(h, from, [](T t) { return t.driver_torque_nm; }, 1, kOrange, "driver"),
+                Series(h, from, [](T t) { return t.torsion_bar_torque_nm; }, 1, kBlue, "torsion bar")},
+               {{static_cast<float>(p.lks.torque_threshold_nm), kRed}, {-static_cast<float>(p.lks.torque_threshold_nm), kRed}},
+               bands};
+  charts[2] = {"motor", "t [s]", "V, A/5", t0, t1, 0, 0,
+               {Series(h, from, [](T t) { return t.motor_voltage_v; }, 1, kOrange, "voltage"),
+                Series(h, from, [](T t) { return t.eps.motor_current_a; }, 0.2f, kBlue, "current/5")},
+               {}, bands};
+  charts[3] = {"TLC", "t [s]", "s", t0, t1, 0, static_cast<float>(p.lks.tlc_horizon_s) * 1.05f,
+               {Series(h, from, [](T t) { return t.tlc_s; }, 1, kGreen, "TLC")},
+               {{static_cast<float>(p.lks.tlc_threshold_s), kRed}}, bands};
+  AutoRange(charts[0].series, 10, &charts[0].y_min, &charts[0].y_max);
+  AutoRange(charts[1].series, 2.5f * static_cast<float>(p.lks.torque_threshold_nm), &charts[1].y_min, &charts[1].y_max);
+  AutoRange(charts[2].series, 4, &charts[2].y_min, &charts[2].y_max);
+  for (int i = 0; i < 4; ++i) {
+    const float y0 = gap + static_cast<float>(i) * (chart_h + gap);
+    DrawPlot(dl, ImVec2(x0, y0), ImVec2(x1, y0 + chart_h), charts[i], fs);
+  }
+
+  // Status box, top left.
+  const float fh = ImGui::GetFontSize() * fs;
+  const ImVec2 b0(gap, gap), b1(gap + 19 * fh, gap + 8.2f * fh);
+  dl->AddRectFilled(b0, b1, IM_COL32(20, 22, 28, 220), 4);
+  char line[128];
+  float y = b0.y + 0.4f * fh;
+  auto put = [&](const char* s, ImU32 c) {
+    dl->AddText(nullptr, fh, ImVec2(b0.x + 0.6f * fh, y), c, s);
+    y += 1.25f * fh;
+  };
+  std::snprintf(line, sizeof line, "t %6.2f s   %5.1f km/h", now.time_s, now.vehicle.vx_mps * 3.6);
+  put(line, IM_COL32(235, 235, 235, 255));
+  std::snprintf(line, sizeof line, "mode  %s", ModeName(now.mode));
+  put(line, ModeColor(now.mode, 255) | IM_COL32(0, 0, 0, 255));
+  put(now.driver_operating ? "hands  ON (driver operating)" : "hands  off", now.driver_operating ? kOrange : kGrey);
+  std::snprintf(line, sizeof line, "TLC %5.2f s  (threshold %.1f)", now.tlc_s, p.lks.tlc_threshold_s);
+  put(line, now.tlc_s < p.lks.tlc_threshold_s ? kRed : kGreen);
+  put(now.lane_departure ? "LANE DEPARTURE" : now.ldw_warning ? "LDW WARNING" : "in lane",
+      now.lane_departure || now.ldw_warning ? kRed : kGreen);
+  std::snprintf(line, sizeof line, "offset %+5.2f m", now.lateral_offset_m);
+  put(line, IM_COL32(235, 235, 235, 255));
+}
+
+void DrawFigure(const Params& p, const std::vector<Telemetry>& h, int width, int height, const std::string& title) {
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  dl->AddRectFilled(ImVec2(0, 0), ImVec2(static_cast<float>(width), static_cast<float>(height)), IM_COL32(12, 14, 18, 255));
+  if (h.empty()) return;
+  const float fs = std::max(1.0f, static_cast<float>(height) / 900.0f);
+  const float fh = ImGui::GetFontSize() * fs, gap = 8 * fs;
+  dl->PushClipRect(ImVec2(0, 0), ImVec2(static_cast<float>(width) - 22 * fh, 2 * fh + gap), true);
+  dl->AddText(nullptr, fh * 1.2f, ImVec2(gap, gap), IM_COL32(240, 240, 240, 255), title.c_str());
+  dl->PopClipRect();
+  const float t_end = static_cast<float>(h.back().time_s);
+  const auto bands = ModeBands(h, 0, 60);
+  const float top = gap + 1.8f * fh;
+  const float left_w = 0.58f * static_cast<float>(width);
+  const float ph = (static_cast<float>(height) - top - 4 * gap) / 3;
+  std::vector<PlotSpec> plots(3);
+  plots[0] = {"steering-wheel angle", "t [s]", "deg", 0, t_end, 0, 0,
+              {Series(h, 0, [](T t) { return t.eps.steering_wheel_angle_rad; }, kRadToDeg, kBlue, "actual"),
+               Series(h, 0, [](T t) { return t.target_steering_wheel_angle_rad; }, kRadToDeg, kOrange, "target")},
+              {}, bands};
+  plots[1] = {"TLC", "t [s]", "s", 0, t_end, 0, static_cast<float>(p.lks.tlc_horizon_s) * 1.05f,
+              {Series(h, 0, [](T t) { return t.tlc_s; }, 1, kGreen, "TLC")},
+              {{static_cast<float>(p.lks.tlc_threshold_s), kRed}}, bands};
+  plots[2] = {"motor voltage", "t [s]", "V", 0, t_end, 0, 0,
+              {Series(h, 0, [](T t) { return t.motor_voltage_v; }, 1, kOrange, "U")}, {}, bands};
+  AutoRange(plots[0].series, 10, &plots[0].y_min, &plots[0].y_max);
+  AutoRange(plots[2].series, 2, &plots[2].y_min, &plots[2].y_max);
+  for (int i = 0; i < 3; ++i) {
+    const float y0 = top + static_cast<float>(i) * (ph + gap);
+    DrawPlot(dl, ImVec2(gap, y0), ImVec2(left_w, y0 + ph), plots[i], fs);
+  }
+  // Trajectory: lateral offset of the centroid against station, between the
+  // lane boundaries (the paper's Figs. 10, 12, 13, 15).
+  const float half = static_cast<float>(p.road.lane_width_m() / 2);
+  PlotSpec traj{"centroid trajectory (lane frame)", "station [m]", "offset m", static_cast<float>(h.front().station_m),
+                static_cast<float>(h.back().station_m), -half * 1.6f, half * 1.6f,
+                {Series(h, 0, [](T t) { return t.lateral_offset_m; }, 1, kBlue, "centroid")},
+                {{half, IM_COL32(240, 240, 240, 255)}, {-half, IM_COL32(240, 240, 240, 255)}, {0, kGrey}}, {}};
+  for (size_t i = 0; i < h.size(); ++i) traj.series[0].x[i] = static_cast<float>(h[i].station_m);
+  if (traj.x_max <= traj.x_min) traj.x_max = traj.x_min + 1;
+  DrawPlot(dl, ImVec2(left_w + gap, top), ImVec2(static_cast<float>(width) - gap, static_cast<float>(height) - gap), traj, fs);
+  // Legend of the mode band, right-aligned on the title line.
+  float lx = static_cast<float>(width) - 21 * fh;
+  for (Mode m : {Mode::kAssist, Mode::kLaneKeep, Mode::kStandby}) {
+    dl->AddRectFilled(ImVec2(lx, gap), ImVec2(lx + fh, gap + fh), ModeColor(m, 200));
+    dl->AddText(nullptr, fh, ImVec2(lx + 1.3f * fh, gap), IM_COL32(230, 230, 230, 255), ModeName(m));
+    lx += 7 * fh;
+  }
+}
+
+}  // namespace lksim

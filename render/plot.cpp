@@ -1,0 +1,84 @@
+#include "render/plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace lksim {
+namespace {
+
+// A "nice" tick step (1, 2 or 5 times a power of ten) for about n ticks.
+float NiceStep(float span, int n) {
+  const float raw = span / static_cast<float>(n);
+  const float p = std::pow(10.0f, std::floor(std::log10(raw)));
+  for (float m : {1.0f, 2.0f, 5.0f, 10.0f})
+    if (raw <= m * p) return m * p;
+  return 10 * p;
+}
+
+}  // namespace
+
+void AutoRange(const std::vector<PlotSeries>& series, float min_span, float* lo, float* hi) {
+  float a = 1e30f, b = -1e30f;
+  for (const auto& s : series)
+    for (float v : s.y)
+      if (std::isfinite(v)) a = std::min(a, v), b = std::max(b, v);
+  if (a > b) a = b = 0;
+  const float mid = 0.5f * (a + b), span = std::max(b - a, min_span) * 1.2f;
+  *lo = mid - span / 2;
+  *hi = mid + span / 2;
+}
+
+void DrawPlot(ImDrawList* dl, ImVec2 min, ImVec2 max, const PlotSpec& s, float fs) {
+  const float fh = ImGui::GetFontSize() * fs;
+  const ImU32 text = IM_COL32(235, 235, 235, 255), grid = IM_COL32(255, 255, 255, 40);
+  dl->AddRectFilled(min, max, IM_COL32(20, 22, 28, 220), 4.0f);
+  const ImVec2 p0(min.x + 5.2f * fh, min.y + 1.4f * fh), p1(max.x - 0.6f * fh, max.y - 1.6f * fh);
+  if (p1.x <= p0.x || p1.y <= p0.y) return;
+  auto X = [&](float x) { return p0.x + (x - s.x_min) / (s.x_max - s.x_min) * (p1.x - p0.x); };
+  auto Y = [&](float y) { return p1.y - (y - s.y_min) / (s.y_max - s.y_min) * (p1.y - p0.y); };
+  dl->PushClipRect(p0, p1, true);
+  for (const PlotBand& b : s.bands)
+    dl->AddRectFilled(ImVec2(X(b.x0), p0.y), ImVec2(X(b.x1), p1.y), b.color);
+  dl->PopClipRect();
+  char buf[64];
+  // Grid and tick labels.
+  const float ys = NiceStep(s.y_max - s.y_min, 4);
+  for (float y = std::ceil(s.y_min / ys) * ys; y <= s.y_max + 1e-6f; y += ys) {
+    dl->AddLine(ImVec2(p0.x, Y(y)), ImVec2(p1.x, Y(y)), grid);
+    std::snprintf(buf, sizeof buf, "%g", std::fabs(y) < ys * 1e-3f ? 0.0f : y);
+    dl->AddText(nullptr, fh, ImVec2(p0.x - ImGui::CalcTextSize(buf).x * fs - 0.3f * fh, Y(y) - fh / 2), text, buf);
+  }
+  const float xs = NiceStep(s.x_max - s.x_min, 6);
+  for (float x = std::ceil(s.x_min / xs) * xs; x <= s.x_max + 1e-6f; x += xs) {
+    dl->AddLine(ImVec2(X(x), p0.y), ImVec2(X(x), p1.y), grid);
+    std::snprintf(buf, sizeof buf, "%g", x);
+    dl->AddText(nullptr, fh, ImVec2(X(x) - ImGui::CalcTextSize(buf).x * fs / 2, p1.y + 0.2f * fh), text, buf);
+  }
+  dl->AddRect(p0, p1, IM_COL32(200, 200, 200, 160));
+  dl->PushClipRect(p0, p1, true);
+  for (const auto& [y, col] : s.hlines)
+    for (float x = p0.x; x < p1.x; x += 10) dl->AddLine(ImVec2(x, Y(y)), ImVec2(std::min(x + 6, p1.x), Y(y)), col, 1.5f);
+  for (const PlotSeries& ser : s.series) {
+    std::vector<ImVec2> pts;
+    pts.reserve(ser.x.size());
+    for (size_t i = 0; i < ser.x.size(); ++i) pts.emplace_back(X(ser.x[i]), Y(ser.y[i]));
+    if (pts.size() >= 2) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), ser.color, 0, 2.0f);
+  }
+  dl->PopClipRect();
+  // Title, unit, legend.
+  dl->AddText(nullptr, fh, ImVec2(min.x + 0.5f * fh, min.y + 0.2f * fh), text, s.title.c_str());
+  float lx = max.x - 0.6f * fh;
+  for (auto it = s.series.rbegin(); it != s.series.rend(); ++it) {
+    const float w = ImGui::CalcTextSize(it->label.c_str()).x * fs;
+    lx -= w;
+    dl->AddText(nullptr, fh, ImVec2(lx, min.y + 0.2f * fh), it->color, it->label.c_str());
+    lx -= 1.0f * fh;
+  }
+  if (!s.y_label.empty()) dl->AddText(nullptr, fh * 0.9f, ImVec2(min.x + 0.3f * fh, p0.y), text, s.y_label.c_str());
+  if (!s.x_label.empty())
+    dl->AddText(nullptr, fh * 0.9f, ImVec2(p1.x - ImGui::CalcTextSize(s.x_label.c_str()).x * fs * 0.9f, p1.y - fh), text,
+                s.x_label.c_str());
+}
+
+}  // namespace lksim

@@ -1,0 +1,37 @@
+#pragma once
+// A small ImDrawList plot (Debian 12 has no implot): axes with ticks, series,
+// horizontal threshold lines, and a band of colours behind (the mode band).
+// Shared by the live HUD and the paper-style figure.
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
+namespace lksim {
+
+struct PlotSeries {
+  std::vector<float> x, y;
+  ImU32 color;
+  std::string label;
+};
+
+struct PlotBand {  // [x0, x1) painted in `color` behind the data
+  float x0, x1;
+  ImU32 color;
+};
+
+struct PlotSpec {
+  std::string title, x_label, y_label;
+  float x_min = 0, x_max = 1, y_min = -1, y_max = 1;
+  std::vector<PlotSeries> series;
+  std::vector<std::pair<float, ImU32>> hlines;  // y value, colour (dashed)
+  std::vector<PlotBand> bands;
+};
+
+// Draws into `rect` (screen pixels) on the list.
+void DrawPlot(ImDrawList* dl, ImVec2 min, ImVec2 max, const PlotSpec& spec, float font_scale = 1.0f);
+
+// Range [lo, hi] that holds the data with 10 % margin, at least `min_span`.
+void AutoRange(const std::vector<PlotSeries>& series, float min_span, float* lo, float* hi);
+
+}  // namespace lksim

@@ -1,0 +1,178 @@
+#include "render/renderer.h"
+
+#include <stdexcept>
+
+#include "io/text_source.h"
+
+namespace lksim {
+namespace {
+
+GLuint Compile(GLenum type, const std::string& src, const std::string& name) {
+  const GLuint s = glCreateShader(type);
+  const char* text = src.c_str();
+  glShaderSource(s, 1, &text, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw std::runtime_error("shader " + name + " does not compile: " + log);
+  }
+  return s;
+}
+
+// Shaders come from shaders/ (embedded in the binary, or on disk beside it).
+GLuint Program(const std::string& stem) {
+  const std::string vs = ReadSource("shaders/" + stem + ".vert.glsl").text;
+  const std::string fs = ReadSource("shaders/" + stem + ".frag.glsl").text;
+  const GLuint p = glCreateProgram();
+  const GLuint v = Compile(GL_VERTEX_SHADER, vs, stem + ".vert"), f = Compile(GL_FRAGMENT_SHADER, fs, stem + ".frag");
+  glAttachShader(p, v);
+  glAttachShader(p, f);
+  glLinkProgram(p);
+  glDeleteShader(v);
+  glDeleteShader(f);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("shader program " + stem + " does not link");
+  return p;
+}
+
+void SetMat4(GLuint program, const char* name, const Mat4f& m) {
+  glUniformMatrix4fv(glGetUniformLocation(program, name), 1, GL_FALSE, m.data());
+}
+
+}  // namespace
+
+std::string Renderer::GlVersion() {
+  const GLubyte* v = glGetString(GL_VERSION);
+  if (!v) throw std::runtime_error("the GL context is unusable: glGetString(GL_VERSION) is null");
+  return reinterpret_cast<const char*>(v);
+}
+
+std::string Renderer::GlRenderer() {
+  const GLubyte* r = glGetString(GL_RENDERER);
+  return r ? reinterpret_cast<const char*>(r) : "unknown";
+}
+
+Renderer::Renderer(const VehicleModel& model) {
+  GlVersion();  // throws on a dead context
+  mesh_program_ = Program("mesh");
+  flat_program_ = Program("flat");
+  for (const MeshPart& m : model.parts) {
+    GpuPart g;
+    g.color = m.color;
+    g.wheel = m.wheel;
+    g.count = static_cast<GLsizei>(m.positions.size() / 3);
+    std::vector<float> interleaved;
+    for (size_t i = 0; i < m.positions.size(); i += 3) {
+      interleaved.insert(interleaved.end(), {m.positions[i], m.positions[i + 1], m.positions[i + 2]});
+      interleaved.insert(interleaved.end(), {m.normals[i], m.normals[i + 1], m.normals[i + 2]});
+    }
+    glGenVertexArrays(1, &g.vao);
+    glGenBuffers(1, &g.vbo);
+    glBindVertexArray(g.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)), interleaved.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    parts_.push_back(g);
+  }
+  glGenVertexArrays(1, &ground_vao_);
+  glGenBuffers(1, &ground_vbo_);
+  glBindVertexArray(ground_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, ground_vbo_);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(ColoredVertex), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(ColoredVertex), reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+}
+
+Renderer::~Renderer() {
+  for (GpuPart& g : parts_) {
+    glDeleteBuffers(1, &g.vbo);
+    glDeleteVertexArrays(1, &g.vao);
+  }
+  glDeleteBuffers(1, &ground_vbo_);
+  glDeleteVertexArrays(1, &ground_vao_);
+  if (fbo_) glDeleteFramebuffers(1, &fbo_);
+  if (color_rb_) glDeleteRenderbuffers(1, &color_rb_);
+  if (depth_rb_) glDeleteRenderbuffers(1, &depth_rb_);
+  glDeleteProgram(mesh_program_);
+  glDeleteProgram(flat_program_);
+}
+
+void Renderer::Resize(int w, int h) {
+  if (w == width_ && h == height_ && fbo_) return;
+  if (w < 1 || h < 1) throw std::runtime_error("render size must be at least 1x1");
+  width_ = w;
+  height_ = h;
+  if (!fbo_) {
+    glGenFramebuffers(1, &fbo_);
+    glGenRenderbuffers(1, &color_rb_);
+    glGenRenderbuffers(1, &depth_rb_);
+  }
+  glBindRenderbuffer(GL_RENDERBUFFER, color_rb_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("framebuffer incomplete");
+}
+
+void Renderer::BindFramebuffer() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, width_, height_);
+}
+
+void Renderer::Draw(const Scene& scene) {
+  BindFramebuffer();
+  glClearColor(0.62f, 0.76f, 0.92f, 1);  // sky; the scene brings its own grass
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  const Mat4f vp = scene.projection * scene.view;
+
+  glUseProgram(flat_program_);
+  SetMat4(flat_program_, "u_view_projection", vp);
+  glBindVertexArray(ground_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, ground_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.ground.size() * sizeof(ColoredVertex)),
+               scene.ground.data(), GL_STREAM_DRAW);
+  // The ground layers are coplanar-ish: later layers (markings, trail) win ties.
+  glDepthFunc(GL_LEQUAL);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.ground.size()));
+
+  glUseProgram(mesh_program_);
+  SetMat4(mesh_program_, "u_view_projection", vp);
+  for (const GpuPart& g : parts_) {
+    SetMat4(mesh_program_, "u_model", g.wheel >= 0 ? scene.wheel_pose[g.wheel] : scene.body_pose);
+    glUniform3f(glGetUniformLocation(mesh_program_, "u_color"), g.color.x(), g.color.y(), g.color.z());
+    glBindVertexArray(g.vao);
+    glDrawArrays(GL_TRIANGLES, 0, g.count);
+  }
+  glBindVertexArray(0);
+}
+
+Image Renderer::ReadPixels() const {
+  Image img;
+  img.width = width_;
+  img.height = height_;
+  img.rgba.resize(static_cast<size_t>(width_) * height_ * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  FlipRows(img);
+  return img;
+}
+
+}  // namespace lksim

@@ -1,0 +1,50 @@
+#pragma once
+// Stage two of rendering (MuJoCo's mjr_render): draws a Scene with OpenGL 3.3
+// core into the renderer's own framebuffer object. Both contexts use this one
+// path: the window blits the FBO to the screen and draws its ImGui on top;
+// offscreen reads it back. A GL context must be current; the renderer never
+// creates one.
+#include <string>
+#include <vector>
+
+#include "render/gl.h"
+#include "render/image.h"
+#include "render/scene.h"
+#include "render/vehicle_model.h"
+
+namespace lksim {
+
+class Renderer {
+ public:
+  // Throws std::runtime_error when the context is unusable (null
+  // GL_VERSION) or a shader does not compile.
+  explicit Renderer(const VehicleModel& model);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  void Resize(int width_px, int height_px);  // (re)creates the FBO
+  void Draw(const Scene& scene);             // clears and draws into the FBO (left bound)
+  void BindFramebuffer() const;              // for overlays (the HUD) drawn after Draw
+  Image ReadPixels() const;                  // the FBO, top row first
+  GLuint framebuffer() const { return fbo_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  static std::string GlVersion();            // GL_VERSION, or throws if null
+  static std::string GlRenderer();
+
+ private:
+  struct GpuPart {
+    GLuint vao = 0, vbo = 0;
+    GLsizei count = 0;
+    Vec3f color;
+    int wheel = -1;
+  };
+  GLuint mesh_program_ = 0, flat_program_ = 0;
+  GLuint ground_vao_ = 0, ground_vbo_ = 0;
+  std::vector<GpuPart> parts_;
+  GLuint fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;
+  int width_ = 0, height_ = 0;
+};
+
+}  // namespace lksim

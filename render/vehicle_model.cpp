@@ -1,0 +1,121 @@
+#include "render/vehicle_model.h"
+
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "io/input_error.h"
+#include "io/text_source.h"
+
+namespace lksim {
+namespace {
+
+const char* const kWheelNames[4] = {"wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr"};
+
+// A read-only stream over a file's bytes.
+class BytesStream : public Assimp::IOStream {
+ public:
+  explicit BytesStream(std::string bytes) : bytes_(std::move(bytes)) {}
+  size_t Read(void* buffer, size_t size, size_t count) override {
+    if (size == 0) return 0;
+    const size_t n = std::min(count, (bytes_.size() - pos_) / size);
+    std::memcpy(buffer, bytes_.data() + pos_, n * size);
+    pos_ += n * size;
+    return n;
+  }
+  size_t Write(const void*, size_t, size_t) override { return 0; }
+  aiReturn Seek(size_t offset, aiOrigin origin) override {
+    const size_t base = origin == aiOrigin_SET ? 0 : origin == aiOrigin_CUR ? pos_ : bytes_.size();
+    if (base + offset > bytes_.size()) return aiReturn_FAILURE;
+    pos_ = base + offset;
+    return aiReturn_SUCCESS;
+  }
+  size_t Tell() const override { return pos_; }
+  size_t FileSize() const override { return bytes_.size(); }
+  void Flush() override {}
+
+ private:
+  std::string bytes_;
+  size_t pos_ = 0;
+};
+
+// Lets assimp read through ReadSource: files on disk, or the assets embedded
+// in the binary (the model and the .mtl it names).
+class SourceIOSystem : public Assimp::IOSystem {
+ public:
+  bool Exists(const char* path) const override {
+    try {
+      ReadSource(path);
+      return true;
+    } catch (const InputError&) {
+      return false;
+    }
+  }
+  char getOsSeparator() const override { return '/'; }
+  Assimp::IOStream* Open(const char* path, const char* mode) override {
+    if (std::strchr(mode, 'w')) return nullptr;
+    try {
+      return new BytesStream(ReadSource(path).text);
+    } catch (const InputError&) {
+      return nullptr;
+    }
+  }
+  void Close(Assimp::IOStream* stream) override { delete stream; }
+};
+
+void Collect(const aiScene* s, const aiNode* node, int wheel, const std::array<Vec3f, 4>& hubs,
+             VehicleModel& out, std::array<bool, 4>& seen) {
+  const std::string name = node->mName.C_Str();
+  for (int i = 0; i < 4; ++i)
+    if (name == kWheelNames[i]) wheel = i, seen[i] = true;
+  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+    const aiMesh* mesh = s->mMeshes[node->mMeshes[m]];
+    MeshPart part;
+    part.wheel = wheel;
+    aiColor4D kd(0.7f, 0.7f, 0.7f, 1);
+    s->mMaterials[mesh->mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, kd);
+    part.color = Vec3f(kd.r, kd.g, kd.b);
+    const Vec3f offset = wheel >= 0 ? hubs[wheel] : Vec3f::Zero();
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      for (unsigned k = 0; k < 3; ++k) {
+        const aiVector3D& p = mesh->mVertices[face.mIndices[k]];
+        const aiVector3D n = mesh->HasNormals() ? mesh->mNormals[face.mIndices[k]] : aiVector3D(0, 0, 1);
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+          throw std::runtime_error("non-finite vertex in the model");
+        part.positions.insert(part.positions.end(), {p.x - offset.x(), p.y - offset.y(), p.z - offset.z()});
+        part.normals.insert(part.normals.end(), {n.x, n.y, n.z});
+      }
+    }
+    if (!part.positions.empty()) out.parts.push_back(std::move(part));
+  }
+  for (unsigned c = 0; c < node->mNumChildren; ++c) Collect(s, node->mChildren[c], wheel, hubs, out, seen);
+}
+
+}  // namespace
+
+VehicleModel LoadVehicleModel(const std::string& path, const std::array<Vec3f, 4>& hubs) {
+  Assimp::Importer importer;
+  importer.SetIOHandler(new SourceIOSystem);  // the importer owns it
+  const aiScene* s = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenNormals |
+                                                 aiProcess_JoinIdenticalVertices);
+  if (!s || !s->mRootNode) throw std::runtime_error(path + ": cannot load model: " + importer.GetErrorString());
+  VehicleModel model;
+  std::array<bool, 4> seen{};
+  Collect(s, s->mRootNode, -1, hubs, model, seen);
+  for (int i = 0; i < 4; ++i)
+    if (!seen[i]) throw std::runtime_error(path + ": model has no node '" + kWheelNames[i] + "'");
+  if (model.parts.empty()) throw std::runtime_error(path + ": model has no triangles");
+  return model;
+}
+
+}  // namespace lksim

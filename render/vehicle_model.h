@@ -1,0 +1,28 @@
+#pragma once
+// The vehicle's mesh, loaded with assimp: one body part per node, and the four
+// wheels (nodes wheel_fl, wheel_fr, wheel_rl, wheel_rr) re-centred on their
+// hubs so that the renderer can steer and spin them.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "render/scene.h"
+
+namespace lksim {
+
+struct MeshPart {
+  std::vector<float> positions;  // x, y, z per vertex (triangles)
+  std::vector<float> normals;
+  Vec3f color{0.7f, 0.7f, 0.7f};
+  int wheel = -1;  // 0..3 for a wheel part (in its hub frame), -1 for the body
+};
+
+struct VehicleModel {
+  std::vector<MeshPart> parts;
+};
+
+// Throws std::runtime_error naming the file when it cannot be read, or when a
+// wheel node is missing or a mesh is empty (a model we cannot animate).
+VehicleModel LoadVehicleModel(const std::string& path, const std::array<Vec3f, 4>& hubs);
+
+}  // namespace lksim
