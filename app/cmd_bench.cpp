@@ -15,6 +15,11 @@ namespace lksim {
 namespace {
 
 const char* kHelp = R"(usage: lksim bench [SCENARIO]... [--repeat N] [--set PATH=VALUE]...
+       lksim bench --render [SCENARIO]
+
+--render: offscreen frames per second at 1280x720 with the HUD, for the
+render alone (scene, HUD, readback; median of 150 frames) and for the whole
+30 fps video export of the scenario (default paper_case1_straight).
 
 For each scenario (default: every shipped one) prints JSON with
   real_time_factor   simulated seconds per wall-clock second, median of N runs
@@ -42,11 +47,12 @@ std::pair<double, double> AccuracyAgainstFinerStep(const Scenario& sc) {
 }  // namespace
 
 int CmdBench(const Args& args) {
-  const CliArgs a(args, {"--repeat", "--set"}, {"--help"});
+  const CliArgs a(args, {"--repeat", "--set"}, {"--help", "--render"});
   if (a.Has("--help")) {
     std::cout << kHelp;
     return 0;
   }
+  if (a.Has("--render")) return RenderBench(args);
   const long repeat = a.Integer("--repeat", 5);
   if (repeat < 1 || repeat > 1000) throw UsageError{"--repeat must be 1..1000"};
   std::vector<std::string> paths = a.positionals();

@@ -2,6 +2,8 @@
 // same renderer and HUD code as the window.
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -167,6 +169,53 @@ int CmdRender(const Args& args) {
     if (frame_times.size() > 1) progress.Update(static_cast<long>(f + 1));
   }
   if (video) video->Finish();
+  return 0;
+}
+
+// `lksim bench --render`: frames per second of the render alone (scene + HUD +
+// readback) and of the whole case-1 video export, 1280x720 at 30 fps.
+int RenderBench(const Args& args) {
+  const CliArgs a(args, {"--set", "--frames-timed"}, {"--render"});
+  const Scenario sc = LoadScenario(a.positionals().empty() ? DefaultScenarioPath() : a.positionals()[0], a.Values("--set"));
+  const int w = 1280, h = 720;
+  const double fps = 30;
+  std::vector<Telemetry> all;
+  RunScenario(sc, [&](const Telemetry& t) { all.push_back(t); });
+  std::vector<double> per_frame;
+  std::string gl_renderer;
+  const long timed = a.Integer("--frames-timed", 150);
+  {  // The render-only pipeline ends before the export below starts its own.
+  Offscreen gl(sc.params, w, h);
+  gl_renderer = Renderer::GlRenderer();
+  FrameInput fi;
+  fi.params = &sc.params;
+  fi.camera.width_px = w;
+  fi.camera.height_px = h;
+  // Render alone: 150 frames spread over the run, the history up to each.
+  for (long k = 0; k < timed; ++k) {
+    std::vector<Telemetry> hist(all.begin(), all.begin() + 1 + (k * (all.size() - 1)) / std::max(1L, timed - 1));
+    fi.history = &hist;
+    fi.trail = TrailOf(hist);
+    const auto t0 = std::chrono::steady_clock::now();
+    ComposeFrame(*gl.renderer, *gl.ui, fi);
+    const Image img = gl.renderer->ReadPixels();
+    per_frame.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (img.rgba.empty()) return 1;
+  }
+  }
+  std::sort(per_frame.begin(), per_frame.end());
+  // End to end: the real command's loop, simulation and ffmpeg included.
+  const std::string tmp = (std::filesystem::temp_directory_path() / ("lksim_bench_" + std::to_string(getpid()) + ".mp4")).string();
+  const auto t0 = std::chrono::steady_clock::now();
+  CmdRender({sc.source, "--video", tmp, "--fps", "30", "--size", "1280x720"});
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::filesystem::remove(tmp);
+  const long frames = static_cast<long>(std::floor(sc.duration_s * fps + 1e-9)) + 1;
+  std::printf("{\n  \"scenario\": \"%s\",\n  \"size\": \"%dx%d\",\n  \"gl_renderer\": \"%s\",\n"
+              "  \"render_only_fps_median\": %.1f,\n  \"render_only_frames_timed\": %ld,\n"
+              "  \"video_export_frames\": %ld,\n  \"video_export_wall_s\": %.2f,\n  \"video_export_fps\": %.1f\n}\n",
+              sc.name.c_str(), w, h, gl_renderer.c_str(), 1.0 / per_frame[per_frame.size() / 2], timed,
+              frames, wall, frames / wall);
   return 0;
 }
 

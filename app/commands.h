@@ -16,5 +16,6 @@ int CmdSweep(const Args& args);
 int CmdRender(const Args& args);
 int CmdFigure(const Args& args);
 int CmdImgdiff(const Args& args);
+int RenderBench(const Args& args);  // lksim bench --render
 
 }  // namespace lksim

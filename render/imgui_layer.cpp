@@ -11,7 +11,8 @@ namespace lksim {
 
 ImGuiLayer::ImGuiLayer() {
   IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
+  ctx_ = ImGui::CreateContext();
+  ImGui::SetCurrentContext(ctx_);
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;
   io.LogFilename = nullptr;
@@ -20,11 +21,13 @@ ImGuiLayer::ImGuiLayer() {
 }
 
 ImGuiLayer::~ImGuiLayer() {
+  ImGui::SetCurrentContext(ctx_);
   ImGui_ImplOpenGL3_Shutdown();
-  ImGui::DestroyContext();
+  ImGui::DestroyContext(ctx_);
 }
 
 void ImGuiLayer::BeginFrame(int w, int h, float dt) {
+  ImGui::SetCurrentContext(ctx_);
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
   io.DisplayFramebufferScale = ImVec2(1, 1);
@@ -34,6 +37,7 @@ void ImGuiLayer::BeginFrame(int w, int h, float dt) {
 }
 
 void ImGuiLayer::EndFrame() {
+  ImGui::SetCurrentContext(ctx_);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }

@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 include(GoogleTest)
 add_executable(lksim_tests
   test_helpers.cpp
@@ -6,8 +8,9 @@ add_executable(lksim_tests
   test_vehicle_physics.cpp
   test_cli.cpp
   test_eps_lks_models.cpp
-  test_paper_cases.cpp)
-target_link_libraries(lksim_tests PRIVATE lksim_app_common GTest::gtest GTest::gtest_main)
+  test_paper_cases.cpp
+  test_render.cpp)
+target_link_libraries(lksim_tests PRIVATE lksim_app_common lksim_render PkgConfig::OSMESA GTest::gtest GTest::gtest_main)
 target_compile_definitions(lksim_tests PRIVATE
   LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   LKSIM_BINARY="$<TARGET_FILE:lksim>")

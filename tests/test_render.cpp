@@ -1,0 +1,245 @@
+// The renderer: pure scene-building checks, analytic pixel checks in the top
+// view, row flip, determinism, guards against a dead context or a blank frame,
+// golden images (tests/golden/), the video's frame count, and imgdiff.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "io/scenario_loader.h"
+#include "render/image.h"
+#include "render/renderer.h"
+#include "render/scene.h"
+#include "run/runner.h"
+#include "test_helpers.h"
+
+namespace lksim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::Lksim;
+using test::ReadFile;
+using test::RunCommand;
+
+Image LoadPng(const std::string& path) {
+  Image img;
+  std::string err;
+  EXPECT_TRUE(DecodePng(ReadFile(path), &img, &err)) << path << ": " << err;
+  return img;
+}
+
+const std::uint8_t* Pixel(const Image& img, int x, int y) { return &img.rgba[(static_cast<size_t>(y) * img.width + x) * 4]; }
+
+TEST(Image, FlipRowsReversesRowOrder) {
+  Image img;
+  img.width = 2;
+  img.height = 3;
+  for (int i = 0; i < 24; ++i) img.rgba.push_back(static_cast<std::uint8_t>(i));
+  FlipRows(img);
+  EXPECT_EQ(img.rgba[0], 16);   // the last row is now first
+  EXPECT_EQ(img.rgba[8], 8);    // the middle row stays
+  EXPECT_EQ(img.rgba[16], 0);
+  FlipRows(img);
+  for (int i = 0; i < 24; ++i) EXPECT_EQ(img.rgba[i], i);
+}
+
+TEST(Image, UniformFrameIsDetected) {
+  Image black{4, 4, std::vector<std::uint8_t>(64, 0)};
+  EXPECT_TRUE(IsUniform(black));
+  black.rgba[20] = 1;
+  EXPECT_FALSE(IsUniform(black));
+}
+
+TEST(Image, PngRoundTripAndDiff) {
+  Image a{3, 2, {}};
+  for (int i = 0; i < 24; ++i) a.rgba.push_back(static_cast<std::uint8_t>(10 * i));
+  Image b;
+  ASSERT_TRUE(DecodePng(EncodePng(a), &b, nullptr));
+  EXPECT_EQ(a.rgba, b.rgba);
+  b.rgba[5] += 7;
+  const ImageDiff d = CompareImages(a, b);
+  EXPECT_EQ(d.max_diff, 7);
+  EXPECT_EQ(d.differing_pixels, 1);
+  EXPECT_NEAR(d.mean_diff, 7.0 / 24, 1e-12);
+}
+
+// The scene builder places the body at the CG pose and each wheel at its hub,
+// the front ones steered by delta.
+TEST(Scene, VehicleAndWheelsArePlacedFromTheState) {
+  const Scenario sc = LoadScenario("paper_case1_straight");
+  Telemetry t;
+  t.vehicle.x_m = 10;
+  t.vehicle.y_m = -2;
+  t.vehicle.yaw_rad = 0.5;
+  t.road_wheel_angle_rad = 0.1;
+  const Scene s = BuildScene(sc.params, t, {}, CameraSpec{});
+  EXPECT_NEAR(s.body_pose(0, 3), 10, 1e-6);
+  EXPECT_NEAR(s.body_pose(1, 3), -2, 1e-6);
+  EXPECT_NEAR(std::atan2(s.body_pose(1, 0), s.body_pose(0, 0)), 0.5, 1e-6);
+  const auto hubs = WheelHubs(sc.params.vehicle);
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector4f hub = s.body_pose * Eigen::Vector4f(hubs[i].x(), hubs[i].y(), hubs[i].z(), 1);
+    EXPECT_NEAR(s.wheel_pose[i](0, 3), hub.x(), 1e-5) << i;
+    EXPECT_NEAR(s.wheel_pose[i](1, 3), hub.y(), 1e-5) << i;
+    EXPECT_NEAR(s.wheel_pose[i](2, 3), sc.params.vehicle.tyre_front.UNLOADED_RADIUS, 1e-5) << i;
+    // The wheel's rolling direction (its x axis) in the ground plane.
+    const double heading = std::atan2(s.wheel_pose[i](1, 0), s.wheel_pose[i](0, 0));
+    EXPECT_NEAR(heading, 0.5 + (i < 2 ? 0.1 : 0.0), 1e-5) << i;
+  }
+  // Hubs: front axle a ahead, half a track to each side, at the tyre radius.
+  EXPECT_NEAR(hubs[0].x(), sc.params.vehicle.cg_to_front_axle_m, 1e-6);
+  EXPECT_NEAR(hubs[0].y(), sc.params.vehicle.track_front_m / 2, 1e-6);
+  EXPECT_NEAR(hubs[3].x(), -sc.params.vehicle.cg_to_rear_axle_m, 1e-6);
+}
+
+TEST(Scene, PredictedPathFollowsThePresentCircle) {
+  VehicleState v;
+  v.vx_mps = 10;
+  v.yaw_rate_radps = 0.1;  // radius 100 m
+  const auto path = PredictedPath(v, 3.0);
+  ASSERT_EQ(path.size(), 31u);
+  for (const auto& p : path) EXPECT_NEAR(std::hypot(p.x(), p.y() - 100.0), 100.0, 1e-3);
+}
+
+// Top view, 64 m across 1280 px (20 px/m), the car at the origin heading +x:
+// the lane edges at y = +-1.75 m must be painted 35 px above and below the
+// image centre row; between them, asphalt; beyond the shoulders, grass.
+TEST(RenderPixels, LaneLinesLandWhereTheGeometrySays) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --at 0 --camera top --top-width 64 --size 1280x720 "
+                                 "--no-hud --png " + dir + "/top.png", &out), 0) << out;
+  const Image img = LoadPng(dir + "/top.png");
+  const int cx = 100;  // a column 27 m behind the car: road only
+  auto is_white = [&](int y) { const auto* p = Pixel(img, cx, y); return p[0] > 200 && p[1] > 200 && p[2] > 200; };
+  // Lines are 0.12 m = 2.4 px wide, centred at rows 360 -+ 35.
+  EXPECT_TRUE(is_white(360 - 35)) << "left edge line";
+  EXPECT_TRUE(is_white(360 + 35)) << "right edge line";
+  EXPECT_FALSE(is_white(360 - 39));
+  EXPECT_FALSE(is_white(360 - 31));
+  EXPECT_FALSE(is_white(360));
+  const auto* asphalt = Pixel(img, cx, 360);
+  EXPECT_NEAR(asphalt[0], 0.30 * 255, 2);
+  const auto* grass = Pixel(img, cx, 360 - 60);  // 3 m left: beyond the 0.5 m shoulder
+  EXPECT_GT(grass[1], grass[0] + 30);            // green
+}
+
+TEST(RenderPixels, SameFrameTwiceIsIdentical) {
+  const std::string dir = test::TempDir();
+  for (const char* n : {"a", "b"})
+    ASSERT_EQ(RunCommand(Lksim() + " render hil_case2 --at 7 --size 640x360 --png " + dir + "/" + n + ".png"), 0);
+  EXPECT_EQ(ReadFile(dir + "/a.png"), ReadFile(dir + "/b.png"));
+}
+
+// Without a current context glGetString returns null: that is an error, not a
+// silent black frame.
+TEST(RenderGuards, NullGlVersionIsAnError) {
+  EXPECT_THROW(Renderer::GlVersion(), std::runtime_error);
+}
+
+// Golden images. OSMesa's llvmpipe is bit-identical from run to run on one
+// machine; the thresholds allow what differs between x86-64 CPUs (llvmpipe
+// vectorises shading for the host's SIMD width, which can move a rounding in
+// an edge pixel by a few levels): max 24 of 255 on a channel, mean 0.05.
+// On failure the actual and the diff image are written beside the build.
+// LKSIM_UPDATE_GOLDEN=1 rewrites the goldens.
+struct Golden {
+  const char* name;
+  const char* args;
+};
+const Golden kGoldens[] = {
+    {"case1_chase_t6", "render paper_case1_straight --at 6 --size 640x360"},
+    {"case1_top_t6", "render paper_case1_straight --at 6 --size 640x360 --camera top"},
+    {"case2_chase_t8", "render paper_case2_curve --at 8 --size 640x360"},
+    {"case1_figure", "figure paper_case1_straight --size 800x500"},
+};
+
+TEST(Golden, FramesMatchTheGoldens) {
+  const bool update = std::getenv("LKSIM_UPDATE_GOLDEN") != nullptr;
+  const std::string out_dir = fs::current_path().string() + "/golden_out";
+  fs::create_directories(out_dir);
+  for (const Golden& g : kGoldens) {
+    const std::string actual = out_dir + "/" + g.name + ".png";
+    std::string out;
+    ASSERT_EQ(RunCommand(Lksim() + " " + g.args + " --png " + actual, &out), 0) << out;
+    const std::string golden = std::string(LKSIM_SOURCE_DIR "/tests/golden/") + g.name + ".png";
+    if (update) {
+      fs::create_directories(LKSIM_SOURCE_DIR "/tests/golden");
+      fs::copy_file(actual, golden, fs::copy_options::overwrite_existing);
+      continue;
+    }
+    ASSERT_TRUE(fs::exists(golden)) << golden << " missing: run with LKSIM_UPDATE_GOLDEN=1";
+    const Image a = LoadPng(golden), b = LoadPng(actual);
+    ASSERT_EQ(a.width, b.width);
+    ASSERT_EQ(a.height, b.height);
+    const ImageDiff d = CompareImages(a, b);
+    const bool ok = d.max_diff <= 24 && d.mean_diff <= 0.05;
+    if (!ok) {
+      std::ofstream(out_dir + "/" + g.name + "_diff.png", std::ios::binary) << EncodePng(d.visual);
+    }
+    EXPECT_TRUE(ok) << g.name << ": max " << d.max_diff << " mean " << d.mean_diff << " (" << d.differing_pixels
+                    << " px); actual and diff in " << out_dir;
+  }
+}
+
+TEST(Video, FfprobeCountsEveryFrame) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --set duration_s=2 --video " + dir +
+                           "/v.mp4 --fps 10 --size 320x180", &out), 0) << out;
+  ASSERT_EQ(RunCommand("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                       "stream=nb_read_frames,width,height,duration -of json " + dir + "/v.mp4", &out), 0) << out;
+  const auto j = nlohmann::json::parse(out)["streams"][0];
+  EXPECT_EQ(j["nb_read_frames"], "21");  // 0, 0.1, ..., 2.0 s
+  EXPECT_EQ(j["width"], 320);
+  EXPECT_EQ(j["height"], 180);
+  EXPECT_NEAR(std::stod(j["duration"].get<std::string>()), 2.1, 0.01);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << "no temporary left";
+}
+
+TEST(Video, FramesDirectoryAndMissingFfmpeg) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  ASSERT_EQ(RunCommand(Lksim() + " render hil_case1 --set duration_s=0.5 --frames " + dir + "/f --fps 10 --size 160x90", &out), 0) << out;
+  EXPECT_TRUE(fs::exists(dir + "/f/frame_00000.png"));
+  EXPECT_TRUE(fs::exists(dir + "/f/frame_00005.png"));
+  EXPECT_FALSE(fs::exists(dir + "/f/frame_00006.png"));
+  // With no ffmpeg on PATH: a clear error, exit 1, and nothing written.
+  const int rc = RunCommand("PATH=/nonexistent " + Lksim() + " render --video " + dir + "/x.mp4", &out);
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("ffmpeg not found"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir + "/x.mp4"));
+}
+
+TEST(Imgdiff, ExitCodesAndDiffImage) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --at 5 --size 320x180 --png " + dir + "/a.png"), 0);
+  ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --at 6 --size 320x180 --png " + dir + "/b.png"), 0);
+  ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --at 6 --size 320x200 --png " + dir + "/c.png"), 0);
+  EXPECT_EQ(RunCommand(Lksim() + " imgdiff " + dir + "/a.png " + dir + "/a.png", &out), 0);
+  EXPECT_NE(out.find("max_diff 0 mean_diff 0 differing_pixels 0"), std::string::npos) << out;
+  EXPECT_EQ(RunCommand(Lksim() + " imgdiff " + dir + "/a.png " + dir + "/b.png --diff-out " + dir + "/d.png", &out), 1);
+  EXPECT_TRUE(fs::exists(dir + "/d.png"));
+  EXPECT_EQ(RunCommand(Lksim() + " imgdiff " + dir + "/a.png " + dir + "/b.png --max-diff 255 --mean-diff 255", &out), 0);
+  EXPECT_EQ(RunCommand(Lksim() + " imgdiff " + dir + "/a.png " + dir + "/c.png", &out), 2);
+  EXPECT_NE(out.find("differs from 320x180"), std::string::npos) << out;
+  EXPECT_EQ(RunCommand(Lksim() + " imgdiff " + dir + "/a.png " + dir + "/missing.png", &out), 2);
+}
+
+TEST(RenderCli, BadArgumentsAndNoDisplayNeeded) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  EXPECT_EQ(RunCommand(Lksim() + " render --png " + dir + "/a.png", &out), 2);  // no --at
+  EXPECT_EQ(RunCommand(Lksim() + " render --png " + dir + "/a.png --at 99", &out), 2);
+  EXPECT_EQ(RunCommand(Lksim() + " render --png " + dir + "/a.png --at 1 --camera side", &out), 2);
+  EXPECT_EQ(RunCommand(Lksim() + " render --png " + dir + "/a.png --at 1 --size 10x10", &out), 2);
+  // DISPLAY unset, as on CI.
+  EXPECT_EQ(RunCommand("env -u DISPLAY " + Lksim() + " render --png " + dir + "/a.png --at 1 --size 320x180", &out), 0) << out;
+  EXPECT_TRUE(fs::exists(dir + "/a.png"));
+}
+
+}  // namespace
+}  // namespace lksim
