@@ -14,3 +14,18 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(lksim lksim_main.cpp cmd_run.cpp cmd_tyre.cpp cmd_bench.cpp cmd_sweep.cpp
   cmd_render.cpp cmd_imgdiff.cpp osmesa_context.cpp video_writer.cpp)
 target_link_libraries(lksim PRIVATE lksim_app_common lksim_render PkgConfig::OSMESA Threads::Threads)
+
+# The window app: GLFW + libGL, never OSMesa. Its session and panels are a
+# library of their own, so the tests can run the panel logic headless.
+add_library(lksim_gui_logic STATIC gui/session.cpp gui/panels.cpp)
+target_include_directories(lksim_gui_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+target_link_libraries(lksim_gui_logic PUBLIC lksim_app_common lksim_render)
+
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+find_package(OpenGL REQUIRED)
+add_library(lksim_imgui_glfw STATIC /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_glfw.cpp)
+target_include_directories(lksim_imgui_glfw PUBLIC /usr/include/imgui /usr/include/imgui/backends)
+target_link_libraries(lksim_imgui_glfw PUBLIC PkgConfig::GLFW)
+target_compile_options(lksim_imgui_glfw PRIVATE -w)
+add_executable(lksim-gui gui/gui_main.cpp video_writer.cpp)
+target_link_libraries(lksim-gui PRIVATE lksim_gui_logic lksim_imgui_glfw PkgConfig::GLFW OpenGL::GL)

@@ -52,7 +52,7 @@ void DrawPlot(ImDrawList* dl, ImVec2 min, ImVec2 max, const PlotSpec& s, float f
   const float xs = NiceStep(s.x_max - s.x_min, 6);
   for (float x = std::ceil(s.x_min / xs) * xs; x <= s.x_max + 1e-6f; x += xs) {
     dl->AddLine(ImVec2(X(x), p0.y), ImVec2(X(x), p1.y), grid);
-    std::snprintf(buf, sizeof buf, "%g", x);
+    std::snprintf(buf, sizeof buf, "%g", std::fabs(x) < xs * 1e-3f ? 0.0f : x);
     dl->AddText(nullptr, fh, ImVec2(X(x) - ImGui::CalcTextSize(buf).x * fs / 2, p1.y + 0.2f * fh), text, buf);
   }
   dl->AddRect(p0, p1, IM_COL32(200, 200, 200, 160));

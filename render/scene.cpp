@@ -153,6 +153,15 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
     sc.projection = Perspective(0.9f, aspect, 0.3f, 400.0f);
     s_lo = now.station_m - 40;
     s_hi = now.station_m + 220;
+  } else if (cam.kind == CameraKind::kOrbit) {
+    const Vec3f car(static_cast<float>(v.x_m), static_cast<float>(v.y_m), 0.6f);
+    const float cp = std::cos(cam.orbit_pitch_rad), sp = std::sin(cam.orbit_pitch_rad);
+    const float yaw = cam.orbit_yaw_rad + static_cast<float>(v.yaw_rad);
+    sc.eye = car + cam.orbit_distance_m * Vec3f(cp * std::cos(yaw), cp * std::sin(yaw), sp);
+    sc.view = LookAt(sc.eye, car, Vec3f(0, 0, 1));
+    sc.projection = Perspective(0.9f, aspect, 0.3f, 400.0f);
+    s_lo = now.station_m - 120;
+    s_hi = now.station_m + 220;
   } else {
     const float w = cam.top_view_width_m, h = w / aspect;
     sc.eye = Vec3f(static_cast<float>(v.x_m), static_cast<float>(v.y_m), 100);

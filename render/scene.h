@@ -20,12 +20,13 @@ struct ColoredVertex {
   float r, g, b;
 };
 
-enum class CameraKind { kChase, kTop };
+enum class CameraKind { kChase, kTop, kOrbit };
 
 struct CameraSpec {
   CameraKind kind = CameraKind::kChase;
   int width_px = 1280, height_px = 720;
   float top_view_width_m = 60;  // top view: metres across the image width
+  float orbit_yaw_rad = 2.4f, orbit_pitch_rad = 0.35f, orbit_distance_m = 12;  // orbit: about the car
 };
 
 struct Scene {

@@ -9,10 +9,16 @@ add_executable(lksim_tests
   test_cli.cpp
   test_eps_lks_models.cpp
   test_paper_cases.cpp
-  test_render.cpp)
-target_link_libraries(lksim_tests PRIVATE lksim_app_common lksim_render PkgConfig::OSMESA GTest::gtest GTest::gtest_main)
+  test_render.cpp
+  test_gui_logic.cpp)
+target_link_libraries(lksim_tests PRIVATE lksim_app_common lksim_render lksim_gui_logic PkgConfig::OSMESA GTest::gtest GTest::gtest_main)
 target_compile_definitions(lksim_tests PRIVATE
   LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   LKSIM_BINARY="$<TARGET_FILE:lksim>")
 add_dependencies(lksim_tests lksim)
 gtest_discover_tests(lksim_tests DISCOVERY_TIMEOUT 60)
+
+# The window app under Xvfb with real X input events (tests/gui_smoke.sh).
+add_test(NAME GuiSmoke.RealWindowUnderXvfb
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_smoke.sh $<TARGET_FILE:lksim-gui> $<TARGET_FILE:lksim>)
+set_tests_properties(GuiSmoke.RealWindowUnderXvfb PROPERTIES TIMEOUT 120)

@@ -1,0 +1,340 @@
+// lksim-gui: the interactive simulator. GLFW window + libGL (never OSMesa),
+// the shared renderer and HUD into an FBO blitted to the window, Dear ImGui
+// panels on top. Wall-clock pacing and input devices live here.
+#include "render/gl.h"  // first: GL with prototypes; GLFW must not include GL itself
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <numeric>
+
+#include "atomic_file.h"
+#include "cli_args.h"
+#include "io/input_error.h"
+#include "io/scenario_loader.h"
+#include "io/text_source.h"
+#include "panels.h"
+#include "render/frame.h"
+#include "session.h"
+#include "video_writer.h"
+
+namespace {
+
+using namespace lksim;
+
+std::atomic<bool> g_quit{false};
+void OnSignal(int) { g_quit = true; }
+
+const char* kHelp = R"(usage: lksim-gui [SCENARIO] [--log FILE] [--size WxH] [--screenshot-dir DIR] [--bench-frames N]
+
+The interactive lane keeping simulator (docs/user-guide.md). Default scenario:
+paper_case1_straight; drop a scenario file on the window to load it.
+Keys: <- / -> driver torque (-> positive), H hands off, Space pause, . step,
+R reset, 1 2 3 cameras, F12 screenshot, Esc or Ctrl+Q quit.
+  --log FILE         the same CSV as lksim run, flushed row by row, complete
+                     however the app ends (window closed, SIGINT, SIGTERM)
+  --screenshot-dir   where F12 writes PNGs (default out/)
+  --bench-frames N   draw N frames as fast as possible, print frame-time
+                     statistics as JSON, and exit
+)";
+
+struct App {
+  std::unique_ptr<Session> session;
+  UiState ui;
+  std::string screenshot_dir = "out";
+  std::unique_ptr<VideoWriter> video;
+  double next_video_time = 0;
+};
+
+App* g_app = nullptr;
+
+void KeyCallback(GLFWwindow* w, int key, int, int action, int mods) {
+  if (!g_app || (ImGui::GetCurrentContext() && ImGui::GetIO().WantTextInput)) return;
+  Session& s = *g_app->session;
+  // Held arrows set the keyboard torque's direction (the issue's contract:
+  // holding -> gives a positive driver torque).
+  if (key == GLFW_KEY_RIGHT || key == GLFW_KEY_LEFT) {
+    const int dir = key == GLFW_KEY_RIGHT ? +1 : -1;
+    if (action == GLFW_PRESS) s.input.key_direction = dir;
+    if (action == GLFW_RELEASE && s.input.key_direction == dir) s.input.key_direction = 0;
+    return;
+  }
+  if (action != GLFW_PRESS) return;
+  switch (key) {
+    case GLFW_KEY_H: s.input.hands_off = !s.input.hands_off; break;
+    case GLFW_KEY_SPACE: s.paused = !s.paused; break;
+    case GLFW_KEY_PERIOD: s.StepOnce(); break;
+    case GLFW_KEY_R: s.Reset(); break;
+    case GLFW_KEY_1: g_app->ui.camera.kind = CameraKind::kChase; break;
+    case GLFW_KEY_2: g_app->ui.camera.kind = CameraKind::kTop; break;
+    case GLFW_KEY_3: g_app->ui.camera.kind = CameraKind::kOrbit; break;
+    case GLFW_KEY_F12: g_app->ui.want_screenshot = true; break;
+    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(w, 1); break;
+    case GLFW_KEY_Q:
+      if (mods & GLFW_MOD_CONTROL) glfwSetWindowShouldClose(w, 1);
+      break;
+    default: break;
+  }
+}
+
+void DropCallback(GLFWwindow*, int count, const char** paths) {
+  if (g_app && count > 0) g_app->ui.load_request = paths[0];
+}
+
+// Orbit camera: drag with the right mouse button, zoom with the wheel.
+void ScrollCallback(GLFWwindow*, double, double dy) {
+  if (!g_app || (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse)) return;
+  auto& c = g_app->ui.camera;
+  c.orbit_distance_m = std::clamp(c.orbit_distance_m * static_cast<float>(std::pow(0.9, dy)), 3.0f, 80.0f);
+}
+
+void Joystick(App& app) {
+  app.ui.joystick_present = glfwJoystickPresent(GLFW_JOYSTICK_1);
+  app.session->input.joystick_nm = 0;
+  if (!app.ui.joystick_present) return;  // unplugged mid-run: no torque, no crash
+  int n = 0;
+  const float* axes = glfwGetJoystickAxes(GLFW_JOYSTICK_1, &n);
+  if (!axes || n < 1) return;
+  float a = axes[0];
+  const float dz = app.ui.joystick_dead_zone;
+  a = std::fabs(a) < dz ? 0.0f : (a - std::copysign(dz, a)) / (1 - dz);
+  app.session->input.joystick_nm = -a * app.ui.joystick_gain_nm;  // stick right: steer right
+}
+
+Image ReadWindow(int w, int h) {
+  Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.resize(static_cast<size_t>(w) * h * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  FlipRows(img);
+  for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+  return img;
+}
+
+int Run(const std::vector<std::string>& args) {
+  const CliArgs a(args, {"--log", "--size", "--screenshot-dir", "--bench-frames"}, {"--help"});
+  if (a.Has("--help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (a.positionals().size() > 1) throw UsageError{"expected at most one scenario"};
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
+    std::cerr << "lksim-gui: error: no display (DISPLAY is not set). Without a display, use "
+                 "`lksim render` (PNG, MP4) or `lksim figure`; under CI, run the window in xvfb-run.\n";
+    return 1;
+  }
+  int width = 1280, height = 800;
+  if (const auto s = a.Value("--size"))
+    if (std::sscanf(s->c_str(), "%dx%d", &width, &height) != 2 || width < 64 || height < 64)
+      throw UsageError{"--size must be WxH, at least 64x64"};
+  const long bench_frames = a.Integer("--bench-frames", 0);
+  App app;
+  app.ui.panels_start_open = bench_frames > 0;  // the benchmark draws everything
+  g_app = &app;
+  app.screenshot_dir = a.Value("--screenshot-dir").value_or("out");
+  app.session = std::make_unique<Session>(
+      LoadScenario(a.positionals().empty() ? DefaultScenarioPath() : a.positionals()[0]));
+  for (const auto& path : EmbeddedScenarioPaths()) app.ui.scenarios.push_back(path);
+  if (const auto log = a.Value("--log")) app.session->OpenLog(*log);
+
+  if (!glfwInit()) {
+    std::cerr << "lksim-gui: error: cannot open the display. Use `lksim render` for headless output.\n";
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  GLFWwindow* win = glfwCreateWindow(width, height, "lksim", nullptr, nullptr);
+  if (!win) {
+    glfwTerminate();
+    std::cerr << "lksim-gui: error: cannot create an OpenGL 3.3 window. Use `lksim render` for headless output.\n";
+    return 1;
+  }
+  glfwMakeContextCurrent(win);
+  glfwSwapInterval(bench_frames > 0 ? 0 : 1);
+  std::cerr << "lksim-gui: GL " << Renderer::GlVersion() << " on " << Renderer::GlRenderer() << "\n";
+  // Our callbacks first: the ImGui backend chains to them.
+  glfwSetKeyCallback(win, KeyCallback);
+  glfwSetDropCallback(win, DropCallback);
+  glfwSetScrollCallback(win, ScrollCallback);
+
+  {
+    Renderer renderer(LoadVehicleModel("assets/models/compact_car.obj", WheelHubs(app.session->params().vehicle)));
+    ImGuiLayer hud;  // the HUD's own context, drawn into the FBO as headless
+    ImGuiContext* ui_ctx = ImGui::CreateContext();
+    ImGui::SetCurrentContext(ui_ctx);
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(win, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+
+    std::vector<double> frame_ms;
+    auto last = std::chrono::steady_clock::now();
+    double orbit_x = 0, orbit_y = 0;
+    long frames = 0;
+    while (!glfwWindowShouldClose(win) && !g_quit) {
+      ImGui::SetCurrentContext(ui_ctx);  // callbacks during polling use the UI context
+      glfwPollEvents();
+      const auto now = std::chrono::steady_clock::now();
+      const double wall_dt = std::chrono::duration<double>(now - last).count();
+      last = now;
+      if (frames > 0) frame_ms.push_back(wall_dt * 1000);
+      app.ui.fps = wall_dt > 0 ? static_cast<float>(0.9 * app.ui.fps + 0.1 / wall_dt) : app.ui.fps;
+
+      if (!app.ui.load_request.empty()) {
+        try {
+          app.session->Load(LoadScenario(app.ui.load_request));
+          app.ui.message = "loaded " + app.ui.load_request;
+        } catch (const std::exception& e) {
+          app.ui.message = std::string("cannot load: ") + e.what();
+        }
+        app.ui.load_request.clear();
+      }
+      Joystick(app);
+      // Orbit drag with the right mouse button.
+      double mx, my;
+      glfwGetCursorPos(win, &mx, &my);
+      if (glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse) {
+        app.ui.camera.orbit_yaw_rad -= static_cast<float>(mx - orbit_x) * 0.01f;
+        app.ui.camera.orbit_pitch_rad = std::clamp(app.ui.camera.orbit_pitch_rad + static_cast<float>(my - orbit_y) * 0.01f, 0.05f, 1.5f);
+      }
+      orbit_x = mx;
+      orbit_y = my;
+
+      // Input is read before the physics of this frame: it acts within one frame.
+      app.session->Advance(bench_frames > 0 ? 1.0 / 60 : std::min(wall_dt, 0.25));
+
+      int fw = 0, fh = 0;
+      glfwGetFramebufferSize(win, &fw, &fh);
+      if (fw < 2 || fh < 2) {  // minimised: nothing to draw
+        glfwWaitEventsTimeout(0.05);
+        continue;
+      }
+      FrameInput fi;
+      fi.params = &app.session->params();
+      fi.history = &app.session->History();
+      fi.trail = TrailOf(app.session->History());
+      fi.camera = app.ui.camera;
+      fi.camera.width_px = fw;
+      fi.camera.height_px = fh;
+      ComposeFrame(renderer, hud, fi);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer.framebuffer());
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+      glBlitFramebuffer(0, 0, fw, fh, 0, 0, fw, fh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, fw, fh);
+
+      // Recording: the 3D view with the HUD, one frame per 1/30 s of sim time.
+      if (app.ui.want_record_toggle) {
+        app.ui.want_record_toggle = false;
+        try {
+          if (app.video) {
+            app.video->Finish();
+            app.video.reset();
+            app.ui.message = "video written";
+          } else {
+            std::filesystem::create_directories(app.screenshot_dir);
+            app.video = std::make_unique<VideoWriter>(app.screenshot_dir + "/lksim_recording.mp4", fw - fw % 2, fh - fh % 2, 30);
+            app.next_video_time = app.session->state().time_s;
+          }
+        } catch (const std::exception& e) {
+          app.video.reset();
+          app.ui.message = e.what();
+        }
+        app.ui.recording = static_cast<bool>(app.video);
+      }
+      if (app.video && app.session->state().time_s >= app.next_video_time) {
+        Image img = renderer.ReadPixels();
+        if (img.width % 2 || img.height % 2) {  // the encoder needs even sizes: crop
+          Image c{img.width - img.width % 2, img.height - img.height % 2, {}};
+          for (int y = 0; y < c.height; ++y)
+            c.rgba.insert(c.rgba.end(), img.rgba.begin() + 4L * y * img.width, img.rgba.begin() + 4L * (y * img.width + c.width));
+          img = c;
+        }
+        try {
+          app.video->Write(img);
+        } catch (const std::exception& e) {
+          app.video.reset();
+          app.ui.recording = false;
+          app.ui.message = e.what();
+        }
+        app.next_video_time += 1.0 / 30;
+      }
+
+      ImGui::SetCurrentContext(ui_ctx);
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      DrawPanels(*app.session, app.ui);
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+      if (app.ui.want_screenshot) {  // the whole window, panels included
+        app.ui.want_screenshot = false;
+        char name[64];
+        std::snprintf(name, sizeof name, "/lksim_screenshot_%06.2f.png", app.session->state().time_s);
+        try {
+          WriteFileAtomically(app.screenshot_dir + name, EncodePng(ReadWindow(fw, fh)));
+          app.ui.message = "saved " + app.screenshot_dir + name;
+        } catch (const std::exception& e) {
+          app.ui.message = e.what();
+        }
+      }
+      glfwSwapBuffers(win);
+      ++frames;
+      if (bench_frames > 0 && frames >= bench_frames) break;
+    }
+    if (app.video) app.video->Finish();
+    if (bench_frames > 0 && !frame_ms.empty()) {
+      std::vector<double> sorted = frame_ms;
+      std::sort(sorted.begin(), sorted.end());
+      const double mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
+      std::printf("{\"frames\": %zu, \"size\": \"%dx%d\", \"frame_ms_mean\": %.2f, \"frame_ms_median\": %.2f, "
+                  "\"frame_ms_p95\": %.2f, \"frame_ms_max\": %.2f, \"fps_mean\": %.1f, \"gl_renderer\": \"%s\"}\n",
+                  sorted.size(), width, height, mean, sorted[sorted.size() / 2], sorted[sorted.size() * 95 / 100],
+                  sorted.back(), 1000.0 / mean, Renderer::GlRenderer().c_str());
+    }
+    ImGui::SetCurrentContext(ui_ctx);
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext(ui_ctx);
+  }
+  app.session->CloseLog();
+  glfwDestroyWindow(win);
+  glfwTerminate();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  try {
+    return Run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const lksim::InputError& e) {
+    std::cerr << "lksim-gui: error: " << e.what() << "\n";
+    return 2;
+  } catch (const lksim::UsageError& e) {
+    std::cerr << "lksim-gui: error: " << e.message << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "lksim-gui: error: " << e.what() << "\n";
+    return 1;
+  }
+}

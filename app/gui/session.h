@@ -1,0 +1,72 @@
+#pragma once
+// The interactive simulator's state, without GL or a window: the scenario,
+// the live (tunable) parameters, the simulation state, the driver's inputs,
+// wall-clock pacing, a rewind buffer and the CSV log. Physics always steps at
+// the scenario's fixed dt; Advance() turns wall time into steps.
+#include <deque>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+
+namespace lksim {
+
+// Driver torque sources (N m, positive steers left), combined each step.
+struct DriverInput {
+  bool hands_off = false;        // H: the driver's torque is 0 whatever else says
+  bool use_script = true;        // the scenario's driver.torque_nm table
+  int key_direction = 0;         // -1 (right arrow... see gui_main), 0, +1 while an arrow is held
+  double key_level_nm = 3.0;     // the level a held arrow ramps to
+  double key_ramp_s = 0.3;       // ...in this time
+  double key_torque_nm = 0;      // the ramped keyboard torque (state of the ramp)
+  double slider_nm = 0;
+  double wheel_drag_nm = 0;      // from the on-screen steering wheel
+  double joystick_nm = 0;        // after dead zone and gain
+};
+
+class Session {
+ public:
+  explicit Session(Scenario sc);
+
+  // Restores the file's parameters and the start state.
+  void Reset();
+  void Load(Scenario sc);
+  // Advances by wall_dt_s * speed_factor of simulated time (unless paused).
+  // At most max_frame_sim_s per call: a slow machine slows down visibly
+  // instead of spiralling. Returns the number of steps taken.
+  int Advance(double wall_dt_s);
+  void StepOnce();  // one integration step, paused or not
+  // Goes back up to `seconds` (the buffer holds the last 10 s).
+  void Rewind(double seconds);
+
+  double DriverTorque() const;  // the Th that the next step uses
+  const Telemetry& Now() const { return history_.back(); }
+  const std::vector<Telemetry>& History() const { return history_; }
+  const Scenario& scenario() const { return sc_; }
+  Params& params() { return params_; }  // live tuning: takes effect at the next step
+  const State& state() const { return state_; }
+
+  // Opens the CSV log (same columns as lksim run); rows are flushed as written.
+  void OpenLog(const std::string& path);
+  void CloseLog();
+
+  bool paused = false;
+  double speed_factor = 1.0;        // 0.1 .. 10
+  double max_frame_sim_s = 0.1;     // pacing cap per Advance
+  DriverInput input;
+
+ private:
+  void StepPhysics();
+  void Record();
+  Scenario sc_;
+  Params params_;
+  State state_;
+  double debt_s_ = 0;
+  std::vector<Telemetry> history_;   // output samples, the last 60 s
+  std::deque<State> rewind_;         // a state every 0.1 s, the last 10 s
+  std::unique_ptr<std::ofstream> log_;
+};
+
+}  // namespace lksim

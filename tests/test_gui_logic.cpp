@@ -1,0 +1,165 @@
+// The window's logic without a window: the Session (pacing, driver inputs,
+// hands-off, rewind, the log) and the panels run on ImGui's null pattern (a
+// context, a font atlas, frames, no GL), with real mouse input through ImGuiIO.
+#include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "io/scenario_loader.h"
+#include "panels.h"
+#include "session.h"
+#include "test_helpers.h"
+
+namespace lksim {
+namespace {
+
+Session MakeSession() { return Session(LoadScenario("paper_case1_straight")); }
+
+TEST(Session, HandsOffZeroesEveryTorqueSource) {
+  Session s = MakeSession();
+  s.input.slider_nm = 2;
+  s.input.wheel_drag_nm = 1;
+  s.input.key_torque_nm = 3;
+  EXPECT_NEAR(s.DriverTorque(), 6, 1e-12);
+  s.input.hands_off = true;
+  EXPECT_EQ(s.DriverTorque(), 0.0);
+}
+
+TEST(Session, HeldArrowRampsToTheLevel) {
+  Session s = MakeSession();
+  s.input.use_script = false;
+  s.input.key_direction = +1;
+  s.input.key_level_nm = 3;
+  s.input.key_ramp_s = 0.3;
+  auto run = [&](double seconds) {  // 60 Hz frames, as the window does
+    for (int i = 0; i < static_cast<int>(std::lround(seconds * 60)); ++i) s.Advance(1.0 / 60);
+  };
+  run(0.15);
+  EXPECT_NEAR(s.input.key_torque_nm, 1.5, 0.11);  // half way after half the ramp (one step of slack)
+  run(0.2);
+  EXPECT_NEAR(s.input.key_torque_nm, 3.0, 1e-9);
+  EXPECT_NEAR(s.DriverTorque(), 3.0, 1e-9);       // the scenario table is off
+  s.input.key_direction = 0;
+  run(0.4);
+  EXPECT_NEAR(s.input.key_torque_nm, 0.0, 1e-9);
+}
+
+TEST(Session, PacingAtSpeedFactorAndCappedPerFrame) {
+  Session s = MakeSession();
+  s.Advance(0.1);
+  EXPECT_NEAR(s.state().time_s, 0.1, 1e-9);
+  s.speed_factor = 0.5;
+  s.Advance(0.1);
+  EXPECT_NEAR(s.state().time_s, 0.15, 1e-9);
+  // A 2 s hitch (a slow machine) advances at most max_frame_sim_s: no spiral.
+  s.speed_factor = 10;
+  s.Advance(2.0);
+  EXPECT_NEAR(s.state().time_s, 0.25, 1e-9);
+  s.paused = true;
+  s.Advance(1.0);
+  EXPECT_NEAR(s.state().time_s, 0.25, 1e-9);
+  s.StepOnce();
+  EXPECT_NEAR(s.state().time_s, 0.25 + s.params().dt_s, 1e-9);
+}
+
+// The state is a plain value: rewinding and replaying gives the same run.
+TEST(Session, RewindThenReplayIsExact) {
+  Session s = MakeSession();
+  for (int i = 0; i < 60; ++i) s.Advance(0.1);  // 6 s, through the driver's pulse
+  const State at6 = s.state();
+  for (int i = 0; i < 20; ++i) s.Advance(0.1);
+  s.Rewind(2.0);
+  EXPECT_NEAR(s.state().time_s, 6.0, 1e-9);
+  EXPECT_EQ(std::memcmp(&s.state().vehicle, &at6.vehicle, sizeof(VehicleState)), 0);
+  EXPECT_EQ(s.History().back().time_s, s.state().time_s);
+}
+
+TEST(Session, ResetRestoresTheFilesValues) {
+  Session s = MakeSession();
+  s.params().lks.tlc_threshold_s = 1.0;
+  s.params().friction = 0.3;
+  s.Advance(0.5);
+  s.Reset();
+  EXPECT_EQ(s.params().lks.tlc_threshold_s, 3.5);
+  EXPECT_EQ(s.params().friction, 0.9);
+  EXPECT_EQ(s.state().time_s, 0.0);
+}
+
+TEST(Session, LogHasTheRunColumnsAndIsFlushedRowByRow) {
+  const std::string dir = test::TempDir();
+  Session s = MakeSession();
+  s.OpenLog(dir + "/log.csv");
+  s.Advance(0.1);
+  // Read while the session is alive: everything written so far is there.
+  const std::string text = test::ReadFile(dir + "/log.csv");
+  EXPECT_EQ(text.rfind("time_s,x_m,", 0), 0u);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 1 + 10);  // header, t = 0, 10 samples
+  EXPECT_EQ(text.back(), '\n');
+}
+
+// ImGui's null pattern: a context and a font atlas, no renderer.
+struct NullImGui {
+  ImGuiContext* ctx;
+  NullImGui() {
+    ctx = ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(1280, 800);
+    io.DeltaTime = 1.0f / 60;
+    unsigned char* px;
+    int w, h;
+    io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+  }
+  ~NullImGui() { ImGui::DestroyContext(ctx); }
+  void Frame(Session& s, UiState& ui) {
+    ImGui::NewFrame();
+    DrawPanels(s, ui);
+    ImGui::Render();
+  }
+};
+
+TEST(Panels, RunHeadlessAndLeaveTheModelAlone) {
+  NullImGui im;
+  Session s = MakeSession();
+  UiState ui;
+  ui.panels_start_open = true;
+  ui.scenarios = {"assets/scenarios/paper_case1_straight.json", "assets/scenarios/hil_case2.json"};
+  const Params before = s.params();
+  for (int i = 0; i < 5; ++i) {
+    s.Advance(1.0 / 60);
+    im.Frame(s, ui);
+  }
+  EXPECT_EQ(s.params().lks.tlc_threshold_s, before.lks.tlc_threshold_s);
+  EXPECT_EQ(s.params().lks.pid.kp, before.lks.pid.kp);
+  EXPECT_EQ(s.params().friction, before.friction);
+  EXPECT_FALSE(s.input.hands_off);
+  EXPECT_TRUE(ui.load_request.empty());
+}
+
+// A real click (mouse down, up) on the "hands off (H)" checkbox toggles it.
+TEST(Panels, ClickingHandsOffTogglesIt) {
+  NullImGui im;
+  Session s = MakeSession();
+  UiState ui;
+  im.Frame(s, ui);
+  im.Frame(s, ui);  // windows laid out
+  ImGuiWindow* w = ImGui::FindWindowByName("Driver");
+  ASSERT_NE(w, nullptr);
+  const ImGuiStyle& st = ImGui::GetStyle();
+  const ImVec2 box(w->Pos.x + st.WindowPadding.x + 6, w->Pos.y + w->TitleBarHeight() + st.WindowPadding.y + 6);
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = box;
+  io.MouseDown[0] = true;
+  im.Frame(s, ui);
+  io.MouseDown[0] = false;
+  im.Frame(s, ui);
+  EXPECT_TRUE(s.input.hands_off);
+  EXPECT_EQ(s.DriverTorque(), 0.0);
+}
+
+}  // namespace
+}  // namespace lksim
