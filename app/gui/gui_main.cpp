@@ -45,8 +45,9 @@ R reset, 1 2 3 cameras, F12 screenshot, Esc or Ctrl+Q quit.
   --log FILE         the same CSV as lksim run, flushed row by row, complete
                      however the app ends (window closed, SIGINT, SIGTERM)
   --screenshot-dir   where F12 writes PNGs (default out/)
-  --bench-frames N   draw N frames as fast as possible, print frame-time
-                     statistics as JSON, and exit
+  --open-panels      start with the Tuning panel and the tyre explorer open
+  --bench-frames N   draw N frames as fast as possible (all panels open), print
+                     frame-time statistics as JSON, and exit
 )";
 
 struct App {
@@ -127,7 +128,7 @@ Image ReadWindow(int w, int h) {
 }
 
 int Run(const std::vector<std::string>& args) {
-  const CliArgs a(args, {"--log", "--size", "--screenshot-dir", "--bench-frames"}, {"--help"});
+  const CliArgs a(args, {"--log", "--size", "--screenshot-dir", "--bench-frames"}, {"--help", "--open-panels"});
   if (a.Has("--help")) {
     std::cout << kHelp;
     return 0;
@@ -144,7 +145,7 @@ int Run(const std::vector<std::string>& args) {
       throw UsageError{"--size must be WxH, at least 64x64"};
   const long bench_frames = a.Integer("--bench-frames", 0);
   App app;
-  app.ui.panels_start_open = bench_frames > 0;  // the benchmark draws everything
+  app.ui.panels_start_open = bench_frames > 0 || a.Has("--open-panels");  // the benchmark draws everything
   g_app = &app;
   app.screenshot_dir = a.Value("--screenshot-dir").value_or("out");
   app.session = std::make_unique<Session>(
