@@ -12,6 +12,19 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # differences between translation units: keep IEEE semantics everywhere.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 
+# Hardening builds (docs/reliability.md). LKSIM_SANITIZE: the whole suite
+# under AddressSanitizer + UndefinedBehaviorSanitizer. LKSIM_FUZZ (clang): the
+# libraries instrumented for libFuzzer, and only the fuzz harnesses built.
+option(LKSIM_SANITIZE "Build with ASan + UBSan" OFF)
+option(LKSIM_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
+if(LKSIM_SANITIZE OR LKSIM_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(LKSIM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
@@ -22,4 +35,8 @@ add_subdirectory(render)
 add_subdirectory(app)
 
 enable_testing()
-add_subdirectory(tests)
+if(LKSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(tests)
+endif()

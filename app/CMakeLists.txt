@@ -8,6 +8,10 @@ add_library(lksim_app_common STATIC
 target_include_directories(lksim_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lksim_app_common PUBLIC lksim_sim)
 
+if(LKSIM_FUZZ)
+  return()  # the fuzz build needs only the helper library above
+endif()
+
 # The headless binary links OSMesa and never libGL (architecture.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

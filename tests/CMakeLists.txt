@@ -10,7 +10,8 @@ add_executable(lksim_tests
   test_eps_lks_models.cpp
   test_paper_cases.cpp
   test_render.cpp
-  test_gui_logic.cpp)
+  test_gui_logic.cpp
+  test_properties.cpp)
 target_link_libraries(lksim_tests PRIVATE lksim_app_common lksim_render lksim_gui_logic PkgConfig::OSMESA GTest::gtest GTest::gtest_main)
 target_compile_definitions(lksim_tests PRIVATE
   LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
