@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -23,6 +24,11 @@
 namespace lksim {
 namespace {
 
+// SIGINT / SIGTERM during a render: stop between frames, remove the partial
+// video (a video is whole or absent) and exit 128 + the signal.
+volatile std::sig_atomic_t g_stop_signal = 0;
+void OnStopSignal(int sig) { g_stop_signal = sig; }
+
 const char* kRenderHelp = R"(usage: lksim render [SCENARIO] --png FILE --at T [options]
        lksim render [SCENARIO] --video FILE.mp4 [--fps N] [options]
        lksim render [SCENARIO] --frames DIR [--fps N] [options]
@@ -37,7 +43,8 @@ numbered PNG sequence (DIR/frame_00000.png, ...).
   --no-hud            the 3D view alone
   --set PATH=VALUE    scenario overrides, as for lksim run
 Files appear whole or not at all. A blank frame or an unusable GL context is
-an error.
+an error. SIGINT or SIGTERM stops a render between frames: a partial video is
+removed (PNG frames already written stay), and the exit code is 130 or 143.
 )";
 
 const char* kFigureHelp = R"(usage: lksim figure [SCENARIO] --png FILE [--size WxH] [--set PATH=VALUE]...
@@ -147,7 +154,17 @@ int CmdRender(const Args& args) {
   std::vector<Telemetry> history{Observe(p, s)};
   const int every = sc.OutputEverySteps();
   Progress progress(static_cast<long>(frame_times.size()));
+  g_stop_signal = 0;
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
   for (size_t f = 0; f < frame_times.size(); ++f) {
+    if (g_stop_signal) {
+      const int sig = g_stop_signal;
+      video.reset();  // removes the temporary: no partial video
+      std::fprintf(stderr, "lksim: render: stopped by signal %d after %zu of %zu frames; %s\n", sig, f,
+                   frame_times.size(), a.Has("--video") ? "no video written" : "frames so far kept");
+      return 128 + sig;
+    }
     while (s.time_s < frame_times[f] - 1e-9) {
       Step(p, s);
       const std::string bad = FirstNonFinite(s);

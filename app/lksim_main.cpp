@@ -1,4 +1,5 @@
 // lksim: the headless command-line front end.
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -25,12 +26,17 @@ commands:
   list    list the shipped scenarios
 
 `lksim COMMAND --help` describes each command. Exit codes: 0 success,
-2 bad input, 3 a run that went non-finite, 1 any other failure.
+2 bad input, 3 a run that went non-finite, 1 any other failure (a full disk,
+an unwritable folder, ffmpeg dying), 130 / 143 a render stopped by SIGINT /
+SIGTERM (its partial video removed).
 )";
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) must surface as a failed write, which the
+  // atomic writers turn into an error with nothing left behind, not as a kill.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << kUsage;

@@ -11,7 +11,9 @@ add_executable(lksim_tests
   test_paper_cases.cpp
   test_render.cpp
   test_gui_logic.cpp
-  test_properties.cpp)
+  test_properties.cpp
+  test_faults.cpp
+  test_soak.cpp)
 target_link_libraries(lksim_tests PRIVATE lksim_app_common lksim_render lksim_gui_logic PkgConfig::OSMESA GTest::gtest GTest::gtest_main)
 target_compile_definitions(lksim_tests PRIVATE
   LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -23,3 +25,7 @@ gtest_discover_tests(lksim_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME GuiSmoke.RealWindowUnderXvfb
          COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_smoke.sh $<TARGET_FILE:lksim-gui> $<TARGET_FILE:lksim>)
 set_tests_properties(GuiSmoke.RealWindowUnderXvfb PROPERTIES TIMEOUT 120)
+
+# A 10-minute render counted frame by frame (label "long": skipped under sanitizers).
+add_test(NAME LongRender.TenMinutesOfVideo COMMAND ${CMAKE_SOURCE_DIR}/tests/long_render.sh $<TARGET_FILE:lksim>)
+set_tests_properties(LongRender.TenMinutesOfVideo PROPERTIES TIMEOUT 600 LABELS long)

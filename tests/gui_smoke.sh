@@ -4,7 +4,9 @@
 #  1. holding -> for a second gives driver torque > 0 and mode assist in the log;
 #  2. pressing H gives driver torque 0, and after the hold time the mode leaves assist;
 #  3. a screenshot (F12) shows the road and the HUD, not a blank frame;
-#  4. SIGTERM ends the app with the log complete (every row whole).
+#  4. the window survives a resize to 1x1 and back, an unmap/map (minimise:
+#     a zero-size framebuffer) and losing and regaining focus;
+#  5. SIGTERM ends the app with the log complete (every row whole).
 set -euo pipefail
 gui=$1
 lksim=$2
@@ -24,6 +26,13 @@ xdotool keydown Right; sleep 1.0; xdotool keyup Right
 sleep 0.3
 xdotool key h
 sleep 2.0
+xdotool windowsize "$wid" 1 1; sleep 0.5
+xdotool windowsize "$wid" 1280 800; sleep 0.5
+xdotool windowunmap --sync "$wid"; sleep 0.5
+xdotool windowmap --sync "$wid"; sleep 0.3
+xdotool windowfocus --sync "$wid" || true
+sleep 0.5
+kill -0 "$pid"  # still running
 xdotool key F12
 sleep 1.0
 kill -TERM "$pid"

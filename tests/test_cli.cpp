@@ -325,3 +325,26 @@ TEST(Regression, PaperCasesMatchRecordedRowsAndEvents) {
 
 }  // namespace
 }  // namespace lksim
+
+#include "io/input_error.h"
+#include "io/scenario_loader.h"
+
+namespace lksim {
+namespace {
+
+// Found by fuzz_scenario: an override whose path holds a NUL byte made the
+// --set error remapping slice past the end of what() (which stops at the NUL)
+// and throw out_of_range. Through the API it must be a plain InputError.
+TEST(BadInput, SetPathWithNulByteIsAnInputError) {
+  const std::string bad = std::string("vehicle.sp\0eed_kmh=40", 21);
+  EXPECT_THROW(LoadScenario("paper_case1_straight", {bad}), InputError);
+  try {
+    LoadScenario("paper_case1_straight", {bad});
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "--set");
+    EXPECT_NE(e.reason().find("unknown key"), std::string::npos) << e.reason();
+  }
+}
+
+}  // namespace
+}  // namespace lksim

@@ -11,16 +11,17 @@ class InputError : public std::runtime_error {
  public:
   InputError(std::string file, int line, std::string key, std::string what)
       : std::runtime_error(Format(file, line, key, what)),
-        file_(std::move(file)), key_(std::move(key)), line_(line) {}
+        file_(std::move(file)), key_(std::move(key)), reason_(std::move(what)), line_(line) {}
 
   const std::string& file() const { return file_; }
   const std::string& key() const { return key_; }
+  const std::string& reason() const { return reason_; }  // what is wrong, without file and key
   int line() const { return line_; }
 
  private:
   static std::string Format(const std::string& file, int line, const std::string& key,
                             const std::string& what);
-  std::string file_, key_;
+  std::string file_, key_, reason_;
   int line_;
 };
 

@@ -308,7 +308,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     for (const auto& o : overrides) {
       const std::string key = o.substr(0, o.find('='));
       if (e.file() == src.name && e.key() == key)
-        throw InputError("--set", 0, e.key(), std::string(e.what()).substr(e.file().size() + e.key().size() + 4));
+        throw InputError("--set", 0, e.key(), e.reason());
     }
     throw;
   }

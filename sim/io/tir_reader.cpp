@@ -105,7 +105,8 @@ MfParams ParseTir(const std::string& text, const std::string& file) {
     if (key == "FITTYP") {
       double d = 0;
       if (!ParseNumber(value, &d)) throw InputError(file, line_no, key, "not a number: '" + value + "'");
-      const int f = static_cast<int>(d);
+      // Compare as a double first: casting an out-of-range double to int is UB.
+      const int f = d >= 0 && d <= 100 && d == std::floor(d) ? static_cast<int>(d) : -1;
       if (f != 6 && f != 21 && f != 61 && f != 62)
         throw InputError(file, line_no, key,
                          "unsupported Magic Formula version " + value + " (supported: 6, 21, 61, 62)");
