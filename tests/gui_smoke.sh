@@ -17,6 +17,12 @@ cat > "$work/inner.sh" <<'INNER'
 set -euo pipefail
 gui=$1
 work=$2
+# Under the sanitizer build: no leak check for the window process alone. Mesa's
+# DRI driver (swrast, a system library) is dlclose'd by GLX before exit, so its
+# per-display allocations are reported from an "<unknown module>" that no
+# suppression can name. ASan's memory-error checks and UBSan stay on, and the
+# window's own logic (session, panels) is leak-checked in lksim_tests.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
 "$gui" --log "$work/log.csv" --screenshot-dir "$work" 2>"$work/stderr" &
 pid=$!
 wid=$(xdotool search --sync --onlyvisible --name '^lksim$' | head -1)

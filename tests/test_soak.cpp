@@ -61,8 +61,12 @@ TEST(Soak, OneHourInTheWindowLoop) {
               "max |offset| %.3f m, max |speed error| %.3f m/s\n",
               peak, rss_at_10min, rss_end, worst_offset, worst_speed_error);
   // The history (60 s) and rewind (10 s) buffers are full after a minute:
-  // from 10 to 60 minutes memory must not grow (1 MiB allowance for the allocator).
+  // from 10 to 60 minutes memory must not grow (1 MiB allowance for the
+  // allocator). Under AddressSanitizer RSS grows by its quarantine of freed
+  // blocks instead, so there LeakSanitizer's verdict at exit is the check.
+#ifndef __SANITIZE_ADDRESS__
   EXPECT_LT(rss_end - rss_at_10min, 1024);
+#endif
   EXPECT_LT(worst_offset, 1.0);       // never left the lane (edge margin ~0.95 m)
   EXPECT_LT(worst_speed_error, 0.3);  // the speed held for an hour
   EXPECT_LE(s.History().size(), 6600u);
