@@ -22,8 +22,11 @@ render alone (scene, HUD, readback; median of 150 frames) and for the whole
 30 fps video export of the scenario (default paper_case1_straight).
 
 For each scenario (default: every shipped one) prints JSON with
-  real_time_factor   simulated seconds per wall-clock second, median of N runs
-                     (default 5), single thread, no output written
+  plant_real_time_factor
+                     simulated seconds per wall-clock second of the stepping
+                     alone (plant, controllers), median of N runs (default 5)
+  real_time_factor   the same for a whole run with telemetry at the output rate
+                     (what lksim run does, less the file), single thread
   max_lateral_position_error_m, max_lateral_offset_error_m
                      max |y - y_ref| and max |offset - offset_ref| over the
                      output samples, the reference being the same scenario at a
@@ -60,19 +63,34 @@ int CmdBench(const Args& args) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& path : paths) {
     const Scenario sc = LoadScenario(path, a.Values("--set"));
-    std::vector<double> rtf;
+    // The run: what `lksim run` does, telemetry at the output rate (no file).
+    std::vector<double> rtf, plant;
     for (long k = 0; k < repeat; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
       RunScenario(sc, nullptr);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       rtf.push_back(sc.duration_s / std::max(wall, 1e-9));
     }
+    // The plant alone: the integration steps (and the controllers in them),
+    // no telemetry; the final state is checked so the work is not optimised away.
+    for (long k = 0; k < repeat; ++k) {
+      const Params& p = sc.params;
+      State s = sc.Start(p);
+      const long steps = std::lround(sc.duration_s / p.dt_s);
+      const auto t0 = std::chrono::steady_clock::now();
+      for (long i = 0; i < steps; ++i) Step(p, s);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (!FirstNonFinite(s).empty()) throw NumericalError(s.time_s, FirstNonFinite(s));
+      plant.push_back(sc.duration_s / std::max(wall, 1e-9));
+    }
     std::sort(rtf.begin(), rtf.end());
+    std::sort(plant.begin(), plant.end());
     const auto [err, offset_err] = AccuracyAgainstFinerStep(sc);
     out.push_back({{"scenario", sc.name},
                    {"dt_s", sc.params.dt_s},
                    {"duration_s", sc.duration_s},
                    {"repeat", repeat},
+                   {"plant_real_time_factor", plant[plant.size() / 2]},
                    {"real_time_factor", rtf[rtf.size() / 2]},
                    {"real_time_factor_min", rtf.front()},
                    {"real_time_factor_max", rtf.back()},

@@ -101,12 +101,16 @@ double Preview(const Params& p, const State& s) {
 
 void ControllerTick(const Params& p, State& s) {
   const double dt = p.control_period_s();
-  const RoadView road = SenseRoad(p, s.vehicle, s.station_m);
-  s.station_m = std::max(0.0, road.cg.station_m);
-  s.tlc_s = Tlc(p, s.vehicle, road);
-  s.ldw_warning = s.tlc_s < p.lks.tlc_threshold_s;
-
+  // Open loop, nothing here reads the road: TLC and LDW are then evaluated
+  // for the output samples only (Observe), which keeps the plant cheap; the
+  // station (the projection hint) still follows the car.
+  if (p.steering == SteeringInput::kRoadWheelAngle)
+    s.station_m = std::max(0.0, p.road.Project(s.vehicle.x_m, s.vehicle.y_m, s.station_m).station_m);
   if (p.steering == SteeringInput::kDriverTorque) {
+    const RoadView road = SenseRoad(p, s.vehicle, s.station_m);
+    s.station_m = std::max(0.0, road.cg.station_m);
+    s.tlc_s = Tlc(p, s.vehicle, road);
+    s.ldw_warning = s.tlc_s < p.lks.tlc_threshold_s;
     const EpsParams& e = p.eps;
     UpdateDetector(s.detector, TorsionBarTorque(e, s.eps), p.lks.torque_threshold_nm,
                    p.lks.hands_off_hold_s, dt);
@@ -294,6 +298,10 @@ Telemetry Observe(const Params& p, const State& s, const Inputs& in) {
   tel.driver_operating = s.detector.operating;
   tel.ldw_warning = s.ldw_warning;
   const RoadView road = SenseRoad(p, s.vehicle, s.station_m);
+  if (p.steering == SteeringInput::kRoadWheelAngle) {
+    tel.tlc_s = Tlc(p, s.vehicle, road);
+    tel.ldw_warning = tel.tlc_s < p.lks.tlc_threshold_s;
+  }
   tel.station_m = road.cg.station_m;
   tel.lateral_offset_m = road.cg.lateral_offset_m;
   tel.heading_error_rad = road.heading_error_rad;

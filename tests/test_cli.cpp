@@ -52,8 +52,8 @@ TEST(Cli, RunWritesCsvAndSummary) {
                           "road_wheel_angle_rad", "lateral_accel_mps2", "wheel_speed_fl_radps",
                           "wheel_speed_fr_radps", "wheel_speed_rl_radps", "wheel_speed_rr_radps"})
     EXPECT_NE(header.find(col), std::string::npos) << col;
-  // 6 s at 100 Hz plus the t = 0 row, plus the header.
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 602);
+  // 6 s at the scenario's 80 Hz plus the t = 0 row, plus the header.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 6 * 80 + 1 + 1);
   const auto j = nlohmann::json::parse(ReadFile(dir + "/a.json"));
   EXPECT_EQ(j["scenario"], "iso7401_step_steer");
   EXPECT_NEAR(j["duration_s"].get<double>(), 6.0, 1e-12);
@@ -84,7 +84,7 @@ TEST(Cli, TwoRunsGiveIdenticalCsvBytes) {
 TEST(Cli, SetOverridesScenarioValues) {
   const std::string dir = test::TempDir();
   ASSERT_EQ(RunCommand(Lksim() + " run iso7401_step_steer --quiet --set vehicle.speed_kmh=40 --set duration_s=2 "
-                       "--set road.friction=0.5 --set dt_s=0.001 --csv " + dir + "/a.csv --summary " + dir + "/a.json"), 0);
+                       "--set road.friction=0.5 --set dt_s=0.001 --set output_rate_hz=100 --set controller_rate_hz=100 --csv " + dir + "/a.csv --summary " + dir + "/a.json"), 0);
   const auto j = nlohmann::json::parse(ReadFile(dir + "/a.json"));
   EXPECT_NEAR(j["duration_s"].get<double>(), 2.0, 1e-12);
   EXPECT_EQ(j["dt_s"].get<double>(), 0.001);

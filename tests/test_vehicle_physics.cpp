@@ -185,12 +185,13 @@ TEST(VehiclePhysics, StepSteerMatchesLinearSingleTrackInLinearRange) {
   };
   double vy = 0, r = 0;
   const double h = 1e-4;
-  std::vector<double> lin;  // yaw rate at the 100 Hz sample times
-  const int per_sample = 100;
+  std::vector<double> lin;  // yaw rate at the 7-DOF run's sample times
+  const double sample = pos[1].time_s - pos[0].time_s;
+  const int per_sample = static_cast<int>(std::lround(sample / h));
   for (size_t k = 0; k < pos.size(); ++k) {
     lin.push_back(r);
     for (int s = 0; s < per_sample; ++s) {
-      const double t = k * 0.01 + s * h;
+      const double t = k * sample + s * h;
       const double d = sc.params.road_wheel_angle_rad.At(t + h / 2);
       double k1v, k1r, k2v, k2r, k3v, k3r, k4v, k4r;
       deriv(vy, r, d, &k1v, &k1r);
@@ -206,21 +207,21 @@ TEST(VehiclePhysics, StepSteerMatchesLinearSingleTrackInLinearRange) {
   for (size_t k = 0; k < pos.size(); ++k)
     full.push_back((pos[k].vehicle.yaw_rate_radps - neg[k].vehicle.yaw_rate_radps) / 2);
   auto peak_of = [](const std::vector<double>& x) { return *std::max_element(x.begin(), x.end()); };
-  auto rise_time = [](const std::vector<double>& x) {  // 10 % to 90 % of the final value
+  auto rise_time = [&](const std::vector<double>& x) {  // 10 % to 90 % of the final value
     const double f = x.back();
     double t10 = -1, t90 = -1;
     for (size_t k = 0; k < x.size(); ++k) {
-      if (t10 < 0 && x[k] >= 0.1 * f) t10 = k * 0.01;
-      if (t90 < 0 && x[k] >= 0.9 * f) t90 = k * 0.01;
+      if (t10 < 0 && x[k] >= 0.1 * f) t10 = k * sample;
+      if (t90 < 0 && x[k] >= 0.9 * f) t90 = k * sample;
     }
     return t90 - t10;
   };
   // Tolerances: steady state and peak 3 % (as the yaw-gain test); rise time
-  // within 0.03 s; the relaxation lengths (absent from the linear model) add a
+  // within 0.03 s (plus one sample of quantisation); the relaxation lengths (absent from the linear model) add a
   // lag of about sigma/u = 0.013 s.
   EXPECT_NEAR(full.back(), lin.back(), 0.03 * lin.back());
   EXPECT_NEAR(peak_of(full), peak_of(lin), 0.03 * peak_of(lin));
-  EXPECT_NEAR(rise_time(full), rise_time(lin), 0.03);
+  EXPECT_NEAR(rise_time(full), rise_time(lin), 0.03 + sample);
   const double over_full = peak_of(full) / full.back() - 1, over_lin = peak_of(lin) / lin.back() - 1;
   EXPECT_NEAR(over_full, over_lin, 0.02) << "overshoot";
 }

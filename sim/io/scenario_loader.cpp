@@ -64,7 +64,6 @@ void ApplyOverride(Json& doc, const std::string& assignment) {
 Profile ReadSteer(const JsonReader& r) {
   Profile p;
   const std::string type = r.String("type");
-  const Range any{};
   if (type == "none") {
     p.kind = Profile::Kind::kZero;
   } else if (type == "step") {
@@ -95,7 +94,6 @@ Profile ReadSteer(const JsonReader& r) {
     r.Fail("type", "unknown steer type '" + type + "'" +
                        (near.empty() ? " (use none, step, ramp, sine or table)" : " (did you mean '" + near + "'?)"));
   }
-  (void)any;
   r.Finish();
   return p;
 }

@@ -84,7 +84,7 @@ double Weight(double b, double c, double e, double shift, double x) {
 
 }  // namespace
 
-double MfSlipStiffness(const MfParams& p, double fz_n, double /*friction*/) {
+double MfSlipStiffness(const MfParams& p, double fz_n) {
   return Kxk(p, Load(p, fz_n));
 }
 

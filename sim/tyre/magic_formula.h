@@ -36,7 +36,7 @@ struct MfOutput {
 MfOutput MfSteadyState(const MfParams& p, const MfInput& in);
 
 // Pure-slip longitudinal slip stiffness dFx/dkappa at kappa = 0, N.
-double MfSlipStiffness(const MfParams& p, double fz_n, double friction = 1.0);
+double MfSlipStiffness(const MfParams& p, double fz_n);
 // Pure-slip cornering stiffness dFy/dalpha at alpha = 0, gamma = 0, N/rad
 // (negative for the usual ISO-W sets).
 double MfCorneringStiffness(const MfParams& p, double fz_n);
