@@ -12,6 +12,17 @@ gui=$1
 lksim=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+src=$(cd "$(dirname "$0")/.." && pwd)
+# Case 1 without its torque table, so that only the keys drive: the timing of
+# the script (from 3 s) cannot mix with the keys however slow the machine is.
+python3 - "$src" "$work/scenario.json" <<'PY'
+import json, sys
+d = json.load(open(f"{sys.argv[1]}/assets/scenarios/paper_case1_straight.json"))
+d.pop("driver")
+d["duration_s"] = 600
+d["vehicle"]["file"] = f"{sys.argv[1]}/assets/vehicles/compact_car.json"
+json.dump(d, open(sys.argv[2], "w"))
+PY
 
 cat > "$work/inner.sh" <<'INNER'
 set -euo pipefail
@@ -23,7 +34,7 @@ work=$2
 # suppression can name. ASan's memory-error checks and UBSan stay on, and the
 # window's own logic (session, panels) is leak-checked in lksim_tests.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
-"$gui" --log "$work/log.csv" --screenshot-dir "$work" 2>"$work/stderr" &
+"$gui" "$work/scenario.json" --log "$work/log.csv" --screenshot-dir "$work" 2>"$work/stderr" &
 pid=$!
 wid=$(xdotool search --sync --onlyvisible --name '^lksim$' | head -1)
 xdotool windowfocus --sync "$wid" || true
