@@ -131,31 +131,29 @@ void ControllerTick(const Params& p, State& s) {
     s.mode = mode;
     const double motor_speed = e.worm_gear_ratio * s.eps.lower_column_rate_radps;
     double u = 0;
-    s.target_current_a = 0;
-    s.preview_angle_rad = preview;
     // The PID follows the preview target through rate and acceleration
     // limits, so that lane keeping never jerks the free steering wheel: its
     // inertia torque Js * accel would reach the torsion bar, and the hands-on
     // detector would read it as a driver.
     if (mode == Mode::kLaneKeep) {
       const double a = p.lks.max_target_accel_radps2, vmax = p.lks.max_target_rate_radps;
-      const double gap = s.preview_angle_rad - s.target_steering_wheel_angle_rad;
+      const double gap = preview - s.target_steering_wheel_angle_rad;
       // The fastest rate from which the gap can still be closed at accel a.
       const double want = std::copysign(std::min(vmax, std::sqrt(2 * a * std::fabs(gap))), gap);
       s.target_rate_radps += std::clamp(want - s.target_rate_radps, -a * dt, a * dt);
       s.target_steering_wheel_angle_rad += s.target_rate_radps * dt;
     } else {
-      s.target_steering_wheel_angle_rad = s.preview_angle_rad;
+      s.target_steering_wheel_angle_rad = preview;
       s.target_rate_radps = 0;
     }
     if (mode == Mode::kAssist) {
       // Boost curve -> target current -> PWM voltage: feedforward R I* + KE w
       // plus an integral on the current error.
       const double assist = BoostCurve(e.assist, TorsionBarTorque(e, s.eps), s.vehicle.vx_mps);
-      s.target_current_a = std::clamp(assist / (e.worm_gear_ratio * e.motor_torque_constant_nmpa),
-                                      -e.current_limit_a, e.current_limit_a);
-      const double err = s.target_current_a - s.eps.motor_current_a;
-      const double unclamped = e.motor_resistance_ohm * s.target_current_a +
+      const double target_current = std::clamp(assist / (e.worm_gear_ratio * e.motor_torque_constant_nmpa),
+                                               -e.current_limit_a, e.current_limit_a);
+      const double err = target_current - s.eps.motor_current_a;
+      const double unclamped = e.motor_resistance_ohm * target_current +
                                e.motor_back_emf_vspradps * motor_speed +
                                e.current_loop_ki_vpas * (s.current_error_integral_as + err * dt);
       u = std::clamp(unclamped, -e.supply_voltage_v, e.supply_voltage_v);

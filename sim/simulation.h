@@ -82,10 +82,8 @@ struct State {
   Mode mode = Mode::kStandby;
   double motor_voltage_v = 0;
   double current_error_integral_as = 0;  // current controller integrator
-  double target_current_a = 0;
-  double target_steering_wheel_angle_rad = 0;  // rate-limited target the PID follows
+  double target_steering_wheel_angle_rad = 0;  // the shaped target the PID follows
   double target_rate_radps = 0;                // its rate
-  double preview_angle_rad = 0;                // the preview model's raw output
   double tlc_s = 0;
   bool ldw_warning = false;
   double station_m = 0;  // the car's station on the road, also the projection hint
@@ -112,9 +110,7 @@ struct Telemetry {
   double torsion_bar_torque_nm = 0;
   double assist_torque_nm = 0;       // motor torque at the column, Gm Ka I
   double motor_voltage_v = 0;
-  double target_steering_wheel_angle_rad = 0;  // rate-limited target the PID follows
-  double target_rate_radps = 0;                // its rate
-  double preview_angle_rad = 0;                // the preview model's raw output
+  double target_steering_wheel_angle_rad = 0;  // the PID's target (the preview's outside lane keeping)
   double tlc_s = 0;
   Mode mode = Mode::kStandby;
   bool driver_operating = false;

@@ -10,6 +10,7 @@
 
 #include "io/scenario_loader.h"
 #include "run/runner.h"
+#include "test_helpers.h"
 
 namespace lksim {
 namespace {
@@ -107,6 +108,34 @@ TEST(Properties, RandomScenariosKeepEveryInvariant) {
       for (size_t i = 0; i < rows.size(); ++i)
         ASSERT_EQ(std::memcmp(&rows[i].vehicle, &again[i].vehicle, sizeof(VehicleState)), 0) << what;
     }
+  }
+}
+
+// Output is whole: every 20th generated scenario through the real binary, its
+// CSV read back complete (a header, equal-length rows, a final newline, the
+// right number of rows) and its summary parseable.
+TEST(Properties, BinaryOutputIsWholeForGeneratedScenarios) {
+  const std::string dir = test::TempDir();
+  for (std::uint64_t seed = 20; seed <= 200; seed += 20) {
+    const Generated g = Generate(seed);
+    std::string out;
+    ASSERT_EQ(test::RunCommand(test::Lksim() + " run paper_case1_straight --quiet" + g.text + " --csv " + dir +
+                                   "/a.csv --summary " + dir + "/a.json", &out), 0) << "seed " << seed << ": " << out;
+    const std::string csv = test::ReadFile(dir + "/a.csv");
+    ASSERT_FALSE(csv.empty());
+    EXPECT_EQ(csv.back(), '\n') << "seed " << seed;
+    size_t rows = 0, commas = std::string::npos, start = 0;
+    while (start < csv.size()) {
+      const size_t end = csv.find('\n', start);
+      const size_t c = std::count(csv.begin() + start, csv.begin() + end, ',');
+      if (commas == std::string::npos) commas = c;
+      EXPECT_EQ(c, commas) << "seed " << seed << " row " << rows;
+      ++rows;
+      start = end + 1;
+    }
+    const Scenario sc = LoadScenario("paper_case1_straight", g.sets);
+    EXPECT_EQ(rows, 1 + 1 + static_cast<size_t>(std::lround(sc.duration_s * sc.output_rate_hz))) << "seed " << seed;
+    EXPECT_NE(test::ReadFile(dir + "/a.json").find("\"lane_departure\""), std::string::npos);
   }
 }
 

@@ -126,6 +126,22 @@ TEST(RenderPixels, LaneLinesLandWhereTheGeometrySays) {
   EXPECT_GT(grass[1], grass[0] + 30);            // green
 }
 
+// The readback's orientation, which the symmetric lane-line check cannot
+// see: in the chase view the sky is at the top of the image and the road at
+// the bottom, and the HUD's charts are on the right.
+TEST(RenderPixels, ReadbackIsTopRowFirst) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --at 1 --size 640x360 --png " + dir + "/c.png", &out), 0) << out;
+  const Image img = LoadPng(dir + "/c.png");
+  const auto* sky = Pixel(img, 320, 5);
+  EXPECT_GT(sky[2], 200);           // light blue
+  EXPECT_GT(sky[2], sky[0] + 40);
+  const auto* road = Pixel(img, 300, 350);
+  EXPECT_NEAR(road[0], road[2], 12);  // grey asphalt, not sky
+  EXPECT_LT(road[2], 150);
+}
+
 TEST(RenderPixels, SameFrameTwiceIsIdentical) {
   const std::string dir = test::TempDir();
   for (const char* n : {"a", "b"})
