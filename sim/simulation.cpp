@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "integrator.h"
 #include "lks/assist.h"
 #include "lks/preview.h"
 #include "lks/tlc.h"
@@ -222,16 +223,12 @@ void IntegrateCoupled(const Params& p, State& s, double driver_torque) {
   const double h = p.dt_s;
   s.eps.motor_current_a = StepCurrent(p.eps, s.eps.motor_current_a, s.motor_voltage_v,
                                       s.eps.lower_column_rate_radps, h / 2);
-  const PlantVec y0 = PackPlant(s);
   State tmp = s;
-  const PlantVec k1 = CoupledDerivative(p, s, driver_torque);
-  UnpackPlant(y0 + 0.5 * h * k1, tmp);
-  const PlantVec k2 = CoupledDerivative(p, tmp, driver_torque);
-  UnpackPlant(y0 + 0.5 * h * k2, tmp);
-  const PlantVec k3 = CoupledDerivative(p, tmp, driver_torque);
-  UnpackPlant(y0 + h * k3, tmp);
-  const PlantVec k4 = CoupledDerivative(p, tmp, driver_torque);
-  UnpackPlant(y0 + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4), s);
+  UnpackPlant(Rk4Step(PackPlant(s), CoupledDerivative(p, s, driver_torque), h, [&](const PlantVec& y) {
+                UnpackPlant(y, tmp);
+                return CoupledDerivative(p, tmp, driver_torque);
+              }),
+              s);
   s.eps.motor_current_a = StepCurrent(p.eps, s.eps.motor_current_a, s.motor_voltage_v,
                                       s.eps.lower_column_rate_radps, h / 2);
 }

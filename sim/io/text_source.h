@@ -4,7 +4,6 @@
 // scenario name such as "paper_case1_straight") resolves to the embedded copy
 // when no such file exists on disk.
 
-#include <optional>
 #include <string>
 #include <vector>
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "integrator.h"
 #include "tyre/magic_formula.h"
 
 namespace lksim {
@@ -169,16 +170,11 @@ VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& 
 }
 
 void StepVehicleRk4(const VehicleParams& p, VehicleState& s, const VehicleInputs& u, double dt_s) {
-  const VehicleState::Vec y0 = s.Pack();
   VehicleState tmp = s;
-  const VehicleState::Vec k1 = VehicleDerivative(p, s, u);
-  tmp.Unpack(y0 + 0.5 * dt_s * k1);
-  const VehicleState::Vec k2 = VehicleDerivative(p, tmp, u);
-  tmp.Unpack(y0 + 0.5 * dt_s * k2);
-  const VehicleState::Vec k3 = VehicleDerivative(p, tmp, u);
-  tmp.Unpack(y0 + dt_s * k3);
-  const VehicleState::Vec k4 = VehicleDerivative(p, tmp, u);
-  s.Unpack(y0 + (dt_s / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
+  s.Unpack(Rk4Step(s.Pack(), VehicleDerivative(p, s, u), dt_s, [&](const VehicleState::Vec& y) {
+    tmp.Unpack(y);
+    return VehicleDerivative(p, tmp, u);
+  }));
 }
 
 }  // namespace lksim
