@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/LU>
+
 #include "integrator.h"
 #include "lks/assist.h"
 #include "lks/preview.h"
@@ -209,12 +211,14 @@ void UnpackPlant(const PlantVec& y, State& s) {
   s.eps.lower_column_rate_radps = y[kVehicleSize + 3];
 }
 
-PlantVec CoupledDerivative(const Params& p, const State& s, double driver_torque) {
+PlantVec CoupledDerivative(const Params& p, const State& s, double driver_torque,
+                           VehicleStiffJacobian* jac = nullptr) {
   VehicleOutputs f;
   const double delta = s.eps.lower_column_angle_rad / p.vehicle.steering_ratio;
   PlantVec d;
-  d.head<kVehicleSize>() = VehicleDerivative(p.vehicle, s.vehicle, VehicleInputsFor(p, s, delta), &f);
-  const EpsMechDerivative e = EpsDerivative(p.eps, s.eps, driver_torque, RoadTorque(p, f));
+  d.head<kVehicleSize>() = VehicleDerivative(p.vehicle, s.vehicle, VehicleInputsFor(p, s, delta), &f, jac);
+  const EpsMechDerivative e =
+      EpsDerivative(p.eps, s.eps, driver_torque, RoadTorque(p, f), p.vehicle.steering_lock_rad);
   d.tail<4>() << e.d_theta_s, e.d_omega_s, e.d_theta_d, e.d_omega_d;
   return d;
 }
@@ -224,11 +228,30 @@ void IntegrateCoupled(const Params& p, State& s, double driver_torque) {
   s.eps.motor_current_a = StepCurrent(p.eps, s.eps.motor_current_a, s.motor_voltage_v,
                                       s.eps.lower_column_rate_radps, h / 2);
   State tmp = s;
-  UnpackPlant(Rk4Step(PackPlant(s), CoupledDerivative(p, s, driver_torque), h, [&](const PlantVec& y) {
-                UnpackPlant(y, tmp);
-                return CoupledDerivative(p, tmp, driver_torque);
-              }),
-              s);
+  VehicleStiffJacobian jac;
+  const PlantVec f0 = CoupledDerivative(p, s, driver_torque, &jac);
+  auto f = [&](const PlantVec& y) {
+    UnpackPlant(y, tmp);
+    return CoupledDerivative(p, tmp, driver_torque);
+  };
+  const double lock = p.vehicle.steering_lock_rad;
+  if (Rk4StableFor(jac, h) && ColumnRk4StableFor(p.eps, s.eps, lock, h)) {
+    UnpackPlant(Rk4Step(PackPlant(s), f0, h, f), s);
+  } else {
+    // The column's block of I - g h J, inverted once per step (4x4, closed form).
+    const double gh = kRos34Pw2.gamma * h;
+    const Eigen::Matrix4d column_w_inverse =
+        (Eigen::Matrix4d::Identity() - gh * EpsJacobian(p.eps, s.eps, lock)).inverse();
+    UnpackPlant(RosenbrockWStep(kRos34Pw2, PackPlant(s), f0, h, f,
+                                [&](PlantVec v) {
+                                  VehicleState::Vec head = v.head<kVehicleSize>();
+                                  SolveVehicleStiff(jac, gh, head);
+                                  v.head<kVehicleSize>() = head;
+                                  v.tail<4>() = column_w_inverse * v.tail<4>();
+                                  return v;
+                                }),
+                s);
+  }
   s.eps.motor_current_a = StepCurrent(p.eps, s.eps.motor_current_a, s.motor_voltage_v,
                                       s.eps.lower_column_rate_radps, h / 2);
 }
@@ -265,7 +288,7 @@ void Step(const Params& p, State& s, const Inputs& in) {
   if (p.steering == SteeringInput::kDriverTorque) {
     IntegrateCoupled(p, s, DriverTorque(p, in, t_mid));
   } else {
-    StepVehicleRk4(p.vehicle, s.vehicle, VehicleInputsFor(p, s, OpenLoopAngle(p, in, t_mid)), p.dt_s);
+    StepVehicle(p.vehicle, s.vehicle, VehicleInputsFor(p, s, OpenLoopAngle(p, in, t_mid)), p.dt_s);
     // The column follows the prescribed angle rigidly (no EPS dynamics).
     s.eps.lower_column_angle_rad = OpenLoopAngle(p, in, t + p.dt_s) * p.vehicle.steering_ratio;
     s.eps.steering_wheel_angle_rad = s.eps.lower_column_angle_rad;

@@ -177,7 +177,7 @@ TEST(BadInput, TruncatedAndMalformedTir) {
   Write(dir + "/car.json", R"({"type": "lksim_vehicle", "name": "c", "source": "test", "mass_kg": 1200,
     "yaw_inertia_kgm2": 1500, "cg_to_front_axle_m": 1, "cg_to_rear_axle_m": 1.5, "track_front_m": 1.4,
     "track_rear_m": 1.4, "cg_height_m": 0.5, "wheel_inertia_front_kgm2": 1, "wheel_inertia_rear_kgm2": 1,
-    "steering_ratio": 16, "max_drive_torque_nm": 2000, "tyre_front": "trunc.tir", "tyre_rear": "trunc.tir"})");
+    "steering_ratio": 16, "steering_lock_deg": 540, "max_drive_torque_nm": 2000, "tyre_front": "trunc.tir", "tyre_rear": "trunc.tir"})");
   Write(dir + "/s.json", R"({"duration_s": 1, "dt_s": 0.005, "vehicle": {"file": "car.json", "speed_kmh": 50}, "road": {"friction": 1}})");
   ExpectBadInput(dir + "/s.json", "trunc.tir: PCY1");
 }

@@ -23,7 +23,7 @@ EpsParams ShippedEps() { return LoadEps(LKSIM_SOURCE_DIR "/assets/eps/column_eps
 EpsState SettleColumn(const EpsParams& p, double th, double kr, double seconds) {
   EpsState s;
   const double h = 1e-4;
-  auto deriv = [&](const EpsState& x) { return EpsDerivative(p, x, th, kr * x.lower_column_angle_rad); };
+  auto deriv = [&](const EpsState& x) { return EpsDerivative(p, x, th, kr * x.lower_column_angle_rad, 1e9); };
   for (int k = 0; k < static_cast<int>(seconds / h); ++k) {
     auto add = [&](const EpsState& x, const EpsMechDerivative& d, double f) {
       EpsState y = x;

@@ -2,10 +2,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+
+#include "integrator.h"
 
 namespace lksim {
 
-EpsMechDerivative EpsDerivative(const EpsParams& p, const EpsState& s, double th, double tr) {
+namespace {
+
+// How far theta_d is past the lock (> 0 on the left, < 0 on the right), or 0.
+double Penetration(double lock_rad, double angle_rad) {
+  if (angle_rad > lock_rad) return angle_rad - lock_rad;
+  if (angle_rad < -lock_rad) return angle_rad + lock_rad;
+  return 0;
+}
+
+}  // namespace
+
+double EndStopTorque(double lock_rad, double angle, double rate) {
+  const double pen = Penetration(lock_rad, angle);
+  if (pen == 0) return 0;
+  const double t = -kEndStopStiffnessNmPerRad * pen - kEndStopDampingNmsPerRad * rate;
+  return pen > 0 ? std::min(t, 0.0) : std::max(t, 0.0);
+}
+
+EpsMechDerivative EpsDerivative(const EpsParams& p, const EpsState& s, double th, double tr, double lock_rad) {
   const double tbar = TorsionBarTorque(p, s);
   EpsMechDerivative d;
   d.d_theta_s = s.steering_wheel_rate_radps;
@@ -14,9 +35,37 @@ EpsMechDerivative EpsDerivative(const EpsParams& p, const EpsState& s, double th
   d.d_theta_d = s.lower_column_rate_radps;
   d.d_omega_d = (tbar + AssistTorque(p, s.motor_current_a) -
                  p.lower_damping_total() * s.lower_column_rate_radps - tr -
-                 p.centering_stiffness_nmprad * s.lower_column_angle_rad) /
+                 p.centering_stiffness_nmprad * s.lower_column_angle_rad +
+                 EndStopTorque(lock_rad, s.lower_column_angle_rad, s.lower_column_rate_radps)) /
                 p.lower_inertia_total();
   return d;
+}
+
+Eigen::Matrix4d EpsJacobian(const EpsParams& p, const EpsState& s, double lock_rad) {
+  const double k = p.torsion_bar_stiffness_nmprad, js = p.steering_wheel_inertia_kgm2;
+  const double jd = p.lower_inertia_total();
+  double stop_k = 0, stop_c = 0;
+  // Inside the stop (and while it pushes) it adds its spring and damper.
+  if (EndStopTorque(lock_rad, s.lower_column_angle_rad, s.lower_column_rate_radps) != 0) {
+    stop_k = kEndStopStiffnessNmPerRad;
+    stop_c = kEndStopDampingNmsPerRad;
+  }
+  Eigen::Matrix4d j;
+  j << 0, 1, 0, 0,
+      -k / js, -p.steering_wheel_damping_nms / js, k / js, 0,
+      0, 0, 0, 1,
+      k / jd, 0, -(k + p.centering_stiffness_nmprad + stop_k) / jd, -(p.lower_damping_total() + stop_c) / jd;
+  return j;
+}
+
+bool ColumnRk4StableFor(const EpsParams& p, const EpsState& s, double lock_rad, double h) {
+  const Eigen::Matrix4d j = EpsJacobian(p, s, lock_rad);
+  std::complex<double> l[4];
+  Eigenvalues2x2(j(0, 0), j(0, 1), j(1, 0), j(1, 1), &l[0], &l[1]);
+  Eigenvalues2x2(j(2, 2), j(2, 3), j(3, 2), j(3, 3), &l[2], &l[3]);
+  for (const auto& x : l)
+    if (Rk4Amplification(h * x) > 1) return false;
+  return true;
 }
 
 double StepCurrent(const EpsParams& p, double current, double voltage, double lower_rate, double dt) {

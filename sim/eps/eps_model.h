@@ -8,14 +8,28 @@
 // inclination's weight-jacking moment, which returns the wheels at low speed
 // where the tyres' aligning torque is small.
 //   L I' = U - R I - KE Gm theta_d'            (|U| <= supply, |I| <= limit)
+// plus, beyond the steering lock |theta_d| > lock (the rack's travel, from
+// the vehicle file), an end stop: a stiff, damped spring on theta_d that only
+// ever pushes back (EndStopTorque).
 //
 // The mechanical states join the vehicle's RK4; the current, whose time
 // constant L/R (~1 ms) is far below any step we use, is advanced by its exact
 // exponential solution with U and the motor speed held (see StepCurrent).
 
+#include <Eigen/Core>
+
 #include "eps/eps_params.h"
 
 namespace lksim {
+
+// The rack end stop, at the lower column. Stiffness: the largest torque the
+// column can see, 50 N m from the driver plus 40.5 N m from the motor at its
+// current limit, presses in 1.7 deg. Damping: ratio 0.5 on the lower column's
+// 0.196 kg m^2 (2 * 0.5 * sqrt(3000 * 0.196) = 24 N m s/rad). Both are stiff
+// for an explicit step (sqrt(k/J) = 124 rad/s), which is why the column is in
+// the implicit block of the integrator.
+constexpr double kEndStopStiffnessNmPerRad = 3000.0;
+constexpr double kEndStopDampingNmsPerRad = 24.0;
 
 struct EpsState {
   double steering_wheel_angle_rad = 0;     // theta_s
@@ -29,10 +43,26 @@ struct EpsMechDerivative {
   double d_theta_s, d_omega_s, d_theta_d, d_omega_d;
 };
 
+// Torque of the end stop on the lower column for a lock at +-lock_rad: 0
+// inside the lock; beyond it spring plus damper, clipped so that the stop
+// pushes the column back and never pulls it.
+double EndStopTorque(double lock_rad, double lower_angle_rad, double lower_rate_radps);
+
 // Mechanical derivative for driver torque Th and road torque Tr at the column
-// (Tr > 0 resists positive theta_d), with the current held.
+// (Tr > 0 resists positive theta_d), with the current held, for a steering
+// lock at +-lock_rad of theta_d.
 EpsMechDerivative EpsDerivative(const EpsParams& p, const EpsState& s, double driver_torque_nm,
-                                double road_torque_nm);
+                                double road_torque_nm, double lock_rad);
+
+// The Jacobian of EpsDerivative in the order (theta_s, omega_s, theta_d,
+// omega_d), road torque and current held: exact, the column being linear
+// but for the end stop.
+Eigen::Matrix4d EpsJacobian(const EpsParams& p, const EpsState& s, double lock_rad);
+
+// True when one RK4 step of h is stable for the column's two modes: the
+// steering wheel on the torsion bar, and the lower column on its springs
+// (torsion bar, centring and, when engaged, the end stop).
+bool ColumnRk4StableFor(const EpsParams& p, const EpsState& s, double lock_rad, double h);
 
 // Advances the motor current over dt_s exactly for the held voltage and motor
 // speed, then applies the current limit. Returns the new current.

@@ -24,6 +24,10 @@ VehicleParams LoadVehicle(const std::string& path, const Json& patch) {
   v.wheel_inertia_front_kgm2 = r.Number("wheel_inertia_front_kgm2", pos);
   v.wheel_inertia_rear_kgm2 = r.Number("wheel_inertia_rear_kgm2", pos);
   v.steering_ratio = r.Number("steering_ratio", Range{1, 50, false, false});
+  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+  v.steering_lock_rad = r.Number("steering_lock_deg", Range{0, 1440, true, false}) * kDegToRad;
+  if (v.steering_lock_rad / v.steering_ratio > 60 * kDegToRad)
+    r.Fail("steering_lock_deg", "gives a road-wheel angle beyond 60 deg at this steering_ratio");
   v.max_drive_torque_nm = r.Number("max_drive_torque_nm", pos);
   v.tyre_front_file = ResolveRelative(f.src, r.String("tyre_front"));
   v.tyre_rear_file = ResolveRelative(f.src, r.String("tyre_rear"));

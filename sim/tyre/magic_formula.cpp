@@ -160,7 +160,15 @@ MfOutput MfSteadyState(const MfParams& p, const MfInput& in) {
   const double ex =
       std::min(1.0, (p.PEX1 + p.PEX2 * l.dfz + p.PEX3 * l.dfz * l.dfz) * (1 - p.PEX4 * Sgn(kx)) * p.LEX);
   const double bx = kxk / SafeDen(cx * dx);
-  const double fx0 = dx * std::sin(Shape(bx, cx, ex, kx)) + svx;
+  const double bkx = bx * kx;
+  const double phi_x = bkx - ex * (bkx - std::atan(bkx));
+  const double theta_x = cx * std::atan(phi_x);
+  const double fx0 = dx * std::sin(theta_x) + svx;
+  // d(fx0)/d(kappa): the chain rule through sin, atan and the E term.
+  const bool kappa_clipped = in.kappa < p.KPUMIN || in.kappa > p.KPUMAX;
+  const double dfx0_dk = kappa_clipped ? 0.0
+                                       : dx * std::cos(theta_x) * cx / (1 + phi_x * phi_x) * bx *
+                                             (1 - ex + ex / (1 + bkx * bkx));
 
   // Pure lateral slip, at the actual inclination and at zero (for Mz).
   const LateralPure lat = Lateral(p, l, alpha, gs, lmuy);
@@ -171,6 +179,7 @@ MfOutput MfSteadyState(const MfParams& p, const MfInput& in) {
   const double exa = std::min(1.0, p.REX1 + p.REX2 * l.dfz);
   const double gxa = Weight(bxa, p.RCX1, exa, p.RHX1, alpha + p.RHX1);
   out.fx_n = gxa * fx0;
+  out.dfx_dkappa_n = gxa * dfx0_dk;
   out.slip_stiffness_n = kxk;
   out.cornering_stiffness_nprad = lat0.kya;
 

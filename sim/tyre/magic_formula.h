@@ -29,6 +29,11 @@ struct MfOutput {
   double mz_nm = 0;  // self-aligning moment about z
   double my_nm = 0;  // rolling-resistance moment, opposes forward rolling (< 0 for vx > 0)
   double slip_stiffness_n = 0;          // Kxk at this load, N (for relaxation lengths)
+  // Local slope dFx/dkappa at this point, N: the pure-slip curve's slope times
+  // the combined-slip weight Gxa (whose own kappa dependence is left out); 0
+  // outside the file's slip range, where the input is clipped. The plant's
+  // linearly implicit step uses it (docs/model.md, "Integration").
+  double dfx_dkappa_n = 0;
   double cornering_stiffness_nprad = 0; // Kya at this load and camber, N/rad
 };
 

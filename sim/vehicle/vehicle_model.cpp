@@ -1,6 +1,7 @@
 #include "vehicle/vehicle_model.h"
 
 #include <cmath>
+#include <complex>
 
 #include "integrator.h"
 #include "tyre/magic_formula.h"
@@ -61,7 +62,7 @@ VehicleState VehicleAtSpeed(const VehicleParams& p, double speed_mps) {
 }
 
 VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& s,
-                                    const VehicleInputs& u, VehicleOutputs* out) {
+                                    const VehicleInputs& u, VehicleOutputs* out, VehicleStiffJacobian* jac) {
   const double m = p.mass_kg, h = p.cg_height_m, l = p.wheelbase_m();
   const double a = p.cg_to_front_axle_m, b = p.cg_to_rear_axle_m;
   const double r = s.yaw_rate_radps;
@@ -121,16 +122,31 @@ VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& 
     const double avx = std::fabs(vxw);
     d[10 + i] = (-vsx - avx * s.kappa_t[i]) / relax.sigma_kappa_m;
     d[14 + i] = (vyw - avx * s.tan_alpha_t[i]) / relax.sigma_alpha_m;
+    double k_low = 0;
     if (avx < tp.VXLOW) {
-      const double k = 0.5 * kLowSpeedDampingNspm * (1 + std::cos(kPi * avx / tp.VXLOW));
-      fx -= k * vsx;
-      fy -= k * vyw;
+      k_low = 0.5 * kLowSpeedDampingNspm * (1 + std::cos(kPi * avx / tp.VXLOW));
+      fx -= k_low * vsx;
+      fy -= k_low * vyw;
     }
 
     // Wheel spin: J * domega/dt = T_drive - T_brake * sgn(omega) - Fx * R_loaded + My.
     const double inertia = front ? p.wheel_inertia_front_kgm2 : p.wheel_inertia_rear_kgm2;
-    const double brake = u.brake_torque_nm[i] == 0 ? 0.0 : u.brake_torque_nm[i] * SmoothSign(omega, 0.05);
-    d[3 + i] = (u.drive_torque_nm[i] - brake - fx * MfLoadedRadius(tp, fzi) + f.my_nm) / inertia;
+    const double brake_sign = u.brake_torque_nm[i] == 0 ? 0.0 : SmoothSign(omega, 0.05);
+    const double brake = u.brake_torque_nm[i] * brake_sign;
+    const double loaded_radius = MfLoadedRadius(tp, fzi);
+    d[3 + i] = (u.drive_torque_nm[i] - brake - fx * loaded_radius + f.my_nm) / inertia;
+    if (jac) {
+      WheelSlipJacobian& w = jac->wheel[i];
+      w.dkappa_dkappa = -avx / relax.sigma_kappa_m;
+      w.dkappa_domega = re / relax.sigma_kappa_m;
+      // A slope past the force peak (< 0) makes the spin grow: a real,
+      // slow instability that the explicit part follows; only the
+      // stabilising slope goes into the implicit block.
+      w.domega_dkappa = -loaded_radius * std::max(f.dfx_dkappa_n, 0.0) / inertia;
+      const double brake_slope = u.brake_torque_nm[i] * (1 - brake_sign * brake_sign) / 0.05;
+      w.domega_domega = -(loaded_radius * k_low * re + brake_slope) / inertia;
+      w.dalpha_dalpha = -avx / relax.sigma_alpha_m;
+    }
 
     // Tyre forces into the body frame.
     const double fbx = c * fx - sn * fy;
@@ -169,11 +185,47 @@ VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& 
   return d;
 }
 
-void StepVehicleRk4(const VehicleParams& p, VehicleState& s, const VehicleInputs& u, double dt_s) {
+void SolveVehicleStiff(const VehicleStiffJacobian& j, double gh, VehicleState::Vec& v) {
+  for (int i = 0; i < 4; ++i) {
+    const WheelSlipJacobian& w = j.wheel[i];
+    // The 2x2 block of (kappa', omega), by Cramer's rule; tan(alpha') alone.
+    const double a11 = 1 - gh * w.dkappa_dkappa, a12 = -gh * w.dkappa_domega;
+    const double a21 = -gh * w.domega_dkappa, a22 = 1 - gh * w.domega_domega;
+    const double rk = v[10 + i], rw = v[3 + i];
+    const double det = a11 * a22 - a12 * a21;
+    v[10 + i] = (rk * a22 - a12 * rw) / det;
+    v[3 + i] = (a11 * rw - a21 * rk) / det;
+    v[14 + i] /= 1 - gh * w.dalpha_dalpha;
+  }
+  v[18] /= 1 + gh / kLoadTransferLagS;
+  v[19] /= 1 + gh / kLoadTransferLagS;
+}
+
+bool Rk4StableFor(const VehicleStiffJacobian& j, double h) {
+  for (const WheelSlipJacobian& w : j.wheel) {
+    std::complex<double> l1, l2;
+    Eigenvalues2x2(w.dkappa_dkappa, w.dkappa_domega, w.domega_dkappa, w.domega_domega, &l1, &l2);
+    if (Rk4Amplification(h * l1) > 1 || Rk4Amplification(h * l2) > 1) return false;
+    if (Rk4Amplification(h * w.dalpha_dalpha) > 1) return false;
+  }
+  return Rk4Amplification(-h / kLoadTransferLagS) <= 1;
+}
+
+void StepVehicle(const VehicleParams& p, VehicleState& s, const VehicleInputs& u, double dt_s) {
   VehicleState tmp = s;
-  s.Unpack(Rk4Step(s.Pack(), VehicleDerivative(p, s, u), dt_s, [&](const VehicleState::Vec& y) {
+  VehicleStiffJacobian jac;
+  const VehicleState::Vec f0 = VehicleDerivative(p, s, u, nullptr, &jac);
+  auto f = [&](const VehicleState::Vec& y) {
     tmp.Unpack(y);
     return VehicleDerivative(p, tmp, u);
+  };
+  if (Rk4StableFor(jac, dt_s)) {
+    s.Unpack(Rk4Step(s.Pack(), f0, dt_s, f));
+    return;
+  }
+  s.Unpack(RosenbrockWStep(kRos34Pw2, s.Pack(), f0, dt_s, f, [&](VehicleState::Vec v) {
+    SolveVehicleStiff(jac, kRos34Pw2.gamma * dt_s, v);
+    return v;
   }));
 }
 

@@ -33,15 +33,43 @@ struct VehicleOutputs {
   double ay_mps2 = 0;  // sum Fy / m (lateral acceleration, left positive)
 };
 
-// Time derivative of the integrated states. `out` (optional) receives forces.
+// The stiff part of the Jacobian d(dy/dt)/dy: each wheel's transient slips
+// and spin among themselves, and the load-transfer lag. These are the states
+// whose rates |vx|/sigma, Re/sigma and R dFx/dkappa / J reach hundreds to
+// thousands of 1/s (high speed, a lifted wheel, a short relaxation length);
+// the body's own couplings are slow and are left out (docs/model.md,
+// "Integration"). Units: 1/s for slip and spin rows by their own states.
+struct WheelSlipJacobian {
+  double dkappa_dkappa = 0;   // d(dkappa'/dt)/dkappa' = -|Vcx| / sigma_kappa
+  double dkappa_domega = 0;   // d(dkappa'/dt)/domega = Re / sigma_kappa
+  double domega_dkappa = 0;   // d(domega/dt)/dkappa' = -R_loaded max(dFx/dkappa, 0) / J
+  double domega_domega = 0;   // d(domega/dt)/domega: low-speed slip damping and the brake's tanh
+  double dalpha_dalpha = 0;   // d(dtan(alpha')/dt)/dtan(alpha') = -|Vcx| / sigma_alpha
+};
+struct VehicleStiffJacobian {
+  std::array<WheelSlipJacobian, 4> wheel;
+};
+
+// Time derivative of the integrated states. `out` (optional) receives forces,
+// `jac` (optional) the stiff part of the Jacobian at this state.
 VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& s,
-                                    const VehicleInputs& u, VehicleOutputs* out = nullptr);
+                                    const VehicleInputs& u, VehicleOutputs* out = nullptr,
+                                    VehicleStiffJacobian* jac = nullptr);
+
+// Solves (I - gh J) x = v in place for the vehicle's states, J the stiff
+// Jacobian above (identity rows for the states it leaves out); gh = gamma * h.
+void SolveVehicleStiff(const VehicleStiffJacobian& j, double gh, VehicleState::Vec& v);
+
+// True when one RK4 step of h is stable for every mode of the stiff blocks
+// (each wheel's (kappa', omega) pair, its tan(alpha'), the load lag).
+bool Rk4StableFor(const VehicleStiffJacobian& j, double h);
 
 // A state rolling straight ahead at `speed_mps` with free-rolling wheels.
 VehicleState VehicleAtSpeed(const VehicleParams& p, double speed_mps);
 
-// One classical RK4 step of dt_s with inputs held.
-void StepVehicleRk4(const VehicleParams& p, VehicleState& s, const VehicleInputs& u, double dt_s);
+// One step of dt_s with inputs held: RK4 where it is stable, else the
+// linearly implicit ROS34PW2 (integrator.h).
+void StepVehicle(const VehicleParams& p, VehicleState& s, const VehicleInputs& u, double dt_s);
 
 // Static vertical load of each wheel, N.
 std::array<double, 4> StaticWheelLoads(const VehicleParams& p);

@@ -21,6 +21,7 @@ struct VehicleParams {
   double wheel_inertia_front_kgm2 = 0;  // JF, wheel + tyre spin inertia
   double wheel_inertia_rear_kgm2 = 0;   // JR
   double steering_ratio = 0;      // i: steering-wheel angle / road-wheel angle
+  double steering_lock_rad = 0;   // steering-wheel angle at full lock (the rack's end stop), either way
   double max_drive_torque_nm = 0; // per axle limit of the speed controller
   double gravity_mps2 = 9.81;
   MfParams tyre_front;
