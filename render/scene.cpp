@@ -183,13 +183,21 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
     const Eigen::Vector2f q[4] = {{cx - r, cy - r}, {cx + r, cy - r}, {cx - r, cy + r}, {cx + r, cy + r}};
     for (int i : {0, 1, 2, 2, 1, 3}) sc.ground.push_back({q[i].x(), q[i].y(), -0.02f, grass[0], grass[1], grass[2]});
   }
-  const double left = half + (road.markings.left_dashed ? road.lane_width_m() : 0.0) + 0.5;
-  const double right = -half - (road.markings.right_dashed ? road.lane_width_m() : 0.0) - 0.5;
-  RoadBand(sc.ground, road, s_lo, s_hi, 1.0, right, left, 0.0f, kAsphalt);
-  Marking(sc.ground, road, s_lo, s_hi, half, road.markings.left_dashed);
-  Marking(sc.ground, road, s_lo, s_hi, -half, road.markings.right_dashed);
-  if (road.markings.left_dashed) Marking(sc.ground, road, s_lo, s_hi, half + road.lane_width_m(), false);
-  if (road.markings.right_dashed) Marking(sc.ground, road, s_lo, s_hi, -half - road.lane_width_m(), false);
+  // Each side: a line with a 0.5 m shoulder, a dashed line with the
+  // neighbouring lane beyond it, or (road edge) no line and the asphalt
+  // ending at the road edge.
+  const LaneMarkings& mk = road.markings;
+  const LaneBoundaries bounds = road.BoundariesAt(now.station_m);
+  auto outer = [&](LaneEdge e, double boundary, double sign) {
+    if (e == LaneEdge::kRoadEdge) return boundary;
+    return sign * (half + (e == LaneEdge::kDashed ? road.lane_width_m() : 0.0) + 0.5);
+  };
+  RoadBand(sc.ground, road, s_lo, s_hi, 1.0, outer(mk.right, bounds.right_m, -1), outer(mk.left, bounds.left_m, 1),
+           0.0f, kAsphalt);
+  if (mk.left != LaneEdge::kRoadEdge) Marking(sc.ground, road, s_lo, s_hi, half, mk.left_dashed());
+  if (mk.right != LaneEdge::kRoadEdge) Marking(sc.ground, road, s_lo, s_hi, -half, mk.right_dashed());
+  if (mk.left_dashed()) Marking(sc.ground, road, s_lo, s_hi, half + road.lane_width_m(), false);
+  if (mk.right_dashed()) Marking(sc.ground, road, s_lo, s_hi, -half - road.lane_width_m(), false);
   Ribbon(sc.ground, trail, 0.07f, 0.02f, kTrail);
   // The predicted path, red when TLC is under the threshold (a crossing soon).
   const double horizon = std::min(now.tlc_s, 5.0);

@@ -8,6 +8,11 @@ add_library(lksim_sim STATIC
   scenario/profile.cpp
   scenario/scenario.cpp
   simulation.cpp
+  controller.cpp
+  plant.cpp
+  sensing.cpp
+  control/speed_control.cpp
+  lks/lane_keeping.cpp
   road/road.cpp
   eps/eps_model.cpp
   lks/tlc.cpp

@@ -4,48 +4,39 @@
 // Order of one Step (dt_s):
 //   1. t = step_index * dt_s (no accumulated rounding).
 //   2. Controller tick, when step_index is a multiple of control_every_steps
-//      (controller_rate_hz, default 100 Hz; outputs are held in between):
-//      a. sensors: torsion-bar torque; the car's pose projected on the road
-//         (station, lateral offset, heading error) and its wheel edges;
-//      b. hands-on detection (threshold + hold time) and TLC;
-//      c. coordinator: assist | lane_keep | standby (the driver always wins);
-//      d. controller: boost curve + current controller (assist), preview
-//         driver + PID (lane_keep), or nothing (standby);
-//      e. motor voltage U, clamped to the supply, held until the next tick;
-//      f. speed controller (PI on vx): front drive torques.
+//      (controller_rate_hz, default 100 Hz; outputs are held in between),
+//      controller.h: sensors; driver-torque estimate, hands-on detection and
+//      TLC; coordinator; controller (assist, lane keeping, or nothing); motor
+//      voltage U, clamped to the supply; speed control and traction control.
 //   3. Driver torque Th (or, open-loop, the road-wheel angle) sampled at the
 //      step midpoint t + dt/2.
-//   4. Integrate over dt, Strang-split:
+//   4. Integrate over dt (plant.h), Strang-split:
 //      motor current half step (exact exponential, U and motor speed held);
-//      RK4 of the 7-DOF vehicle with transient-slip tyres and the EPS
-//      column (theta_s, theta_d and rates), current held;
+//      the 7-DOF vehicle with transient-slip tyres and the EPS column
+//      (theta_s, theta_d and rates), current held: RK4 where it is stable,
+//      else the linearly implicit ROS34PW2 (integrator.h);
 //      motor current half step.
 //   5. Advance step_index.
 // Rates: everything in 4 runs every integration step; 2 at the controller
 // rate. Observe() turns a state into Telemetry and is only called for output
-// samples. Step() does no I/O; callers check FirstNonFinite() after a step.
+// samples. Step() does no I/O; run/runner.h is the one loop that steps, checks
+// for a non-finite state and hands out samples.
 
 #include <cstdint>
 #include <string>
 
+#include "control/speed_control.h"
 #include "eps/eps_model.h"
 #include "lks/coordinator.h"
 #include "lks/detector.h"
+#include "lks/driver_torque.h"
+#include "lks/lane_keeping.h"
 #include "lks/lks_params.h"
-#include "lks/pid.h"
 #include "road/road.h"
 #include "scenario/profile.h"
 #include "vehicle/vehicle_model.h"
 
 namespace lksim {
-
-struct SpeedControlParams {
-  double target_speed_mps = 0;   // held from t = 0
-  double target_ramp_mps2 = 0;   // target rises at this rate (ISO 4138 slow ramp)
-  double kp_nm_per_mps = 0;      // total front drive torque per m/s of speed error
-  double ki_nm_per_m = 0;        // integral gain
-  bool enabled = true;
-};
 
 // How the steering is driven.
 enum class SteeringInput {
@@ -74,22 +65,21 @@ struct State {
   double time_s = 0;
   VehicleState vehicle;
   EpsState eps;
-  double speed_error_integral_m = 0;  // PI integrator of the speed controller
-  double drive_torque_front_nm = 0;   // per front wheel, held
   // Controller-rate values, held between ticks.
+  SpeedControlState speed;                // speed PI, traction control, drive torques
+  DriverTorqueEstimate driver_estimate;  // the driver's torque, from the EPS sensors
   DetectorState detector;
-  PidState pid;
   Mode mode = Mode::kStandby;
   double motor_voltage_v = 0;
-  double current_error_integral_as = 0;  // current controller integrator
-  double target_steering_wheel_angle_rad = 0;  // the shaped target the PID follows
-  double target_rate_radps = 0;                // its rate
+  double current_error_integral_as = 0;  // assist's current loop
+  LaneKeepingState lane_keeping;
+  double target_steering_wheel_angle_rad = 0;  // lane keeping's shaped target (its command outside lane_keep)
   double tlc_s = 0;
   bool ldw_warning = false;
   double station_m = 0;  // the car's station on the road, also the projection hint
 };
 
-// Per-step external inputs (the interactive app); unset fields use Params.
+// Per-step external inputs (the interactive app, Python); unset fields use Params.
 struct Inputs {
   bool override_road_wheel_angle = false;
   double road_wheel_angle_rad = 0;
@@ -104,13 +94,15 @@ struct Telemetry {
   VehicleOutputs forces;
   EpsState eps;
   double road_wheel_angle_rad = 0;
-  double drive_torque_front_nm = 0;  // per front wheel
+  double drive_torque_front_nm = 0;  // mean of the two front wheels'
+  double drive_torque_nm[2] = {0, 0};  // FL, FR, after traction control
   double target_speed_mps = 0;
   double driver_torque_nm = 0;
+  double estimated_driver_torque_nm = 0;  // what the hands-on detector reads
   double torsion_bar_torque_nm = 0;
   double assist_torque_nm = 0;       // motor torque at the column, Gm Ka I
   double motor_voltage_v = 0;
-  double target_steering_wheel_angle_rad = 0;  // the PID's target (the preview's outside lane keeping)
+  double target_steering_wheel_angle_rad = 0;  // the angle loop's target (the command outside lane keeping)
   double tlc_s = 0;
   Mode mode = Mode::kStandby;
   bool driver_operating = false;
@@ -118,8 +110,9 @@ struct Telemetry {
   double station_m = 0;
   double lateral_offset_m = 0;       // CG from the lane centre, left positive
   double heading_error_rad = 0;      // body heading minus road heading
-  bool lane_departure = false;       // a wheel's outer edge is past a lane edge
-  double min_edge_margin_m = 0;      // distance of the outermost wheel edge inside its lane edge
+  bool lane_departure = false;       // a wheel's outer edge is past a lane boundary
+  double min_edge_margin_m = 0;      // distance of the outermost wheel edge inside its boundary
+  double front_edge_margin_m = 0;    // the same for the front wheels: Euro NCAP's DTLE
 };
 
 // A state at t = 0: straight ahead along the road's start at the target speed
@@ -134,7 +127,10 @@ Telemetry Observe(const Params& p, const State& s, const Inputs& in = {});
 // Name of the first non-finite state variable, or "" when all are finite.
 std::string FirstNonFinite(const State& s);
 
-// Speed-controller gains scaled to the vehicle (time constant ~1 s).
-SpeedControlParams DefaultSpeedControl(const VehicleParams& v, double target_speed_mps);
+// The road-wheel angle at time t: the column's, or the open-loop profile's.
+double RoadWheelAngle(const Params& p, const State& s, const Inputs& in, double t_s);
+
+// The driver's torque Th at time t (0 open loop).
+double DriverTorque(const Params& p, const Inputs& in, double t_s);
 
 }  // namespace lksim

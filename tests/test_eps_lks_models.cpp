@@ -88,7 +88,8 @@ TlcInput StraightRoadInput(double heading, double speed) {
   in.speed_mps = speed;
   in.edge_ahead_m = 0.9;
   in.edge_half_width_m = 0.8;
-  in.lane_half_width_m = 1.75;
+  in.left_bound_m = 1.75;
+  in.right_bound_m = -1.75;
   in.horizon_s = 10;
   return in;
 }

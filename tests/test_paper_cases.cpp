@@ -86,17 +86,17 @@ TEST(PaperCases, LaneKeepingPreventsTheDepartureThatHappensWithoutIt) {
   }
 }
 
-// Fig. 2/3 timeline: assist from when the torsion-bar torque passes the
-// threshold until the hold time after it falls back; then lane keeping only
-// with TLC under the threshold. One controller period (10 ms) of tolerance
-// on each edge, plus one output sample.
+// Fig. 2/3 timeline: assist from when the driver's torque, as the detector
+// estimates it, passes the threshold until the hold time after it falls
+// back; then lane keeping only with TLC under the threshold. One controller
+// period (10 ms) of tolerance on each edge, plus one output sample.
 TEST(PaperCases, ModeTimelineFollowsTheDetector) {
   for (const char* name : kPaperCases) {
     const CaseRun r = RunCase(name);
     const Params& p = r.scenario.params;
     double above_first = -1, above_last = -1;
     for (const auto& t : r.rows) {
-      if (std::fabs(t.torsion_bar_torque_nm) > p.lks.torque_threshold_nm) {
+      if (std::fabs(t.estimated_driver_torque_nm) > p.lks.torque_threshold_nm) {
         if (above_first < 0) above_first = t.time_s;
         above_last = t.time_s;
       }

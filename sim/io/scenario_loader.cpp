@@ -10,6 +10,7 @@
 #include "io/tir_reader.h"
 #include "io/eps_loader.h"
 #include "io/vehicle_loader.h"
+#include "lks/lane_keeping.h"
 
 namespace lksim {
 namespace {
@@ -168,9 +169,14 @@ Road ReadRoad(const JsonReader& road, const VehicleParams& v) {
   Road built(segments, lane, start);
   for (const char* side : {"left_edge", "right_edge"}) {
     const std::string style = road.String(side, "solid");
-    if (style != "solid" && style != "dashed") road.Fail(side, "expected \"solid\" or \"dashed\", got '" + style + "'");
-    (std::string(side) == "left_edge" ? built.markings.left_dashed : built.markings.right_dashed) = style == "dashed";
+    LaneEdge edge = LaneEdge::kSolid;
+    if (style == "dashed") edge = LaneEdge::kDashed;
+    else if (style == "road_edge") edge = LaneEdge::kRoadEdge;
+    else if (style != "solid")
+      road.Fail(side, "expected \"solid\", \"dashed\" or \"road_edge\", got '" + style + "'");
+    (std::string(side) == "left_edge" ? built.markings.left : built.markings.right) = edge;
   }
+  built.markings.road_edge_offset_m = road.Number("road_edge_offset_m", 0.25, Range::Closed(0, 2));
   double s = 0;
   for (size_t i = 0; i < segments.size(); ++i) {
     if (i > 0 && stated[i]) {
@@ -201,6 +207,15 @@ LksParams ReadLks(const JsonReader& r, LksParams p) {
   p.max_target_accel_radps2 = r.Number("max_target_accel_radps2", p.max_target_accel_radps2, Range{0, 1000, true, false});
   p.max_voltage_v = r.Number("max_voltage_v", p.max_voltage_v, Range{0, 100, true, false});
   p.release_steering_rad = r.Number("release_steering_deg", p.release_steering_rad / kDegToRad, Range::Closed(0, 90)) * kDegToRad;
+  p.release_lateral_speed_mps = r.Number("release_lateral_speed_mps", p.release_lateral_speed_mps, Range::Closed(0, 5));
+  p.release_ramp_s = r.Number("release_ramp_s", p.release_ramp_s, Range::Closed(0, 5));
+  if (r.Has("release_rule")) {
+    const std::string rule = r.String("release_rule");
+    if (rule == "paper") p.release_rule = ReleaseRule::kPaper;
+    else if (rule == "settled") p.release_rule = ReleaseRule::kSettled;
+    else r.Fail("release_rule", "expected \"settled\" (the default) or \"paper\", got '" + rule + "'");
+  }
+  p.max_lateral_accel_mps2 = r.Number("max_lateral_accel_mps2", p.max_lateral_accel_mps2, Range{0, 15, true, false});
   if (auto pid = r.OptionalObject("pid")) {
     p.pid.kp = pid->Number("kp_v_per_rad", p.pid.kp, Range::Closed(0, 1000));
     p.pid.ki = pid->Number("ki_v_per_rad_s", p.pid.ki, Range::Closed(0, 1000));
@@ -240,6 +255,7 @@ Scenario ReadScenario(const Json& doc, const SourceText& src) {
   p.speed = DefaultSpeedControl(p.vehicle, speed_kmh * kKmhToMps);
   p.speed.target_ramp_mps2 = veh.Number("speed_ramp_kmh_per_s", 0.0, Range::Closed(-50, 50)) * kKmhToMps;
   p.speed.enabled = veh.Bool("speed_control", true);
+  p.speed.traction.enabled = veh.Bool("traction_control", true);
   sc.initial_speed_mps = veh.Number("initial_speed_kmh", speed_kmh, Range::Closed(0, 250)) * kKmhToMps;
 
   sc.initial_offset_m = veh.Number("initial_offset_m", 0.0, Range::Closed(-10, 10));
@@ -262,6 +278,8 @@ Scenario ReadScenario(const Json& doc, const SourceText& src) {
   }
   p.eps = LoadEps(eps_file, eps_patch);
 
+  // The angle loop's gains follow the column it drives unless the file sets them.
+  p.lks.pid = DeriveAngleLoopGains(p.eps);
   if (auto lks = r.OptionalObject("lks")) p.lks = ReadLks(*lks, p.lks);
 
   const bool has_steer = r.Has("steer"), has_driver = r.Has("driver");

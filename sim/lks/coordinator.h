@@ -1,10 +1,9 @@
 #pragma once
-// The coordinator (paper Fig. 2), with the hysteresis documented in
-// docs/model.md: the driver always wins; hands off and TLC under the
-// threshold starts lane keeping; lane keeping then holds until the car is
-// back near the lane centre, pointing along the lane, with TLC at or above
-// the threshold and no steering needed (so that on a curve it does not let
-// go, re-centre the wheel and start again); otherwise standby, motor off.
+// The coordinator (paper Fig. 2): the driver always wins; hands off and TLC
+// under the threshold starts lane keeping; lane keeping then ends by the
+// release rule (lks_params.h): the paper's (TLC back above the threshold), or
+// the default "settled" one; otherwise standby, motor off. Letting go itself
+// is a ramp of the motor (lane_keeping.h), still in lane_keep.
 #include <cmath>
 
 #include "lks/lks_params.h"
@@ -22,17 +21,28 @@ inline const char* ModeName(Mode m) {
   return "standby";
 }
 
-inline Mode DecideMode(const LksParams& p, Mode previous, bool driver_operating, double tlc_s,
-                       double lateral_offset_m, double heading_error_rad, double preview_angle_rad) {
+// What the "settled" rule looks at.
+struct ReleaseView {
+  double lateral_offset_m = 0;    // CG from the lane centre
+  double heading_error_rad = 0;
+  double lateral_speed_mps = 0;   // across the lane
+  double target_angle_rad = 0;    // the steering the controller asks for now
+  double tlc_wheels_straight_s = 0;  // TLC if the wheel went back to the centre (settled: the whole horizon)
+};
+
+inline bool Settled(const LksParams& p, const ReleaseView& r) {
+  return std::fabs(r.lateral_offset_m) < p.release_offset_m &&
+         std::fabs(r.heading_error_rad) < p.release_heading_rad &&
+         std::fabs(r.lateral_speed_mps) < p.release_lateral_speed_mps &&
+         std::fabs(r.target_angle_rad) < p.release_steering_rad && r.tlc_wheels_straight_s >= p.tlc_horizon_s;
+}
+
+inline Mode DecideMode(const LksParams& p, Mode previous, bool driver_operating, double tlc_s, const ReleaseView& r) {
   if (driver_operating) return Mode::kAssist;
   if (!p.enabled) return Mode::kStandby;
   if (tlc_s < p.tlc_threshold_s) return Mode::kLaneKeep;
-  if (previous == Mode::kLaneKeep) {
-    const bool centred = std::fabs(lateral_offset_m) < p.release_offset_m &&
-                         std::fabs(heading_error_rad) < p.release_heading_rad &&
-                         std::fabs(preview_angle_rad) < p.release_steering_rad;
-    if (!centred) return Mode::kLaneKeep;
-  }
+  if (previous == Mode::kLaneKeep && p.release_rule == ReleaseRule::kSettled && !Settled(p, r))
+    return Mode::kLaneKeep;
   return Mode::kStandby;
 }
 

@@ -43,11 +43,10 @@ double EdgeCrossing(const TlcInput& in, double e0, double side, double bound) {
 }  // namespace
 
 double TimeToLaneCrossing(const TlcInput& in) {
-  const double half = in.lane_half_width_m;
-  if (in.left_edge_offset_m >= half || in.right_edge_offset_m <= -half) return 0;
+  if (in.left_edge_offset_m >= in.left_bound_m || in.right_edge_offset_m <= in.right_bound_m) return 0;
   if (!(in.speed_mps > 0.1)) return in.horizon_s;
-  const double t = std::min(EdgeCrossing(in, in.left_edge_offset_m, +1, half),
-                            EdgeCrossing(in, in.right_edge_offset_m, -1, -half));
+  const double t = std::min(EdgeCrossing(in, in.left_edge_offset_m, +1, in.left_bound_m),
+                            EdgeCrossing(in, in.right_edge_offset_m, -1, in.right_bound_m));
   if (!std::isfinite(t)) return in.horizon_s;
   return std::clamp(t, 0.0, in.horizon_s);
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Time to lane crossing (model-notes section 5): the first time a front
-// wheel's outer edge reaches its lane edge, on the path predicted from the
+// wheel's outer edge reaches its lane boundary, on the path predicted from the
 // present motion. In the road frame the heading error grows at
 // v * (vehicle curvature - road curvature); the offset follows as
 // e' = v sin(psi_e). Both are integrated in closed form, so each edge's
@@ -17,7 +17,8 @@ struct TlcInput {
   double road_curvature_1pm = 0;
   double edge_ahead_m = 0;         // distance of the front axle ahead of the CG (a)
   double edge_half_width_m = 0;    // distance of the edges from the centre line of the car
-  double lane_half_width_m = 0;
+  double left_bound_m = 0;         // the lane boundaries' offsets: left (> 0)
+  double right_bound_m = 0;        // ...and right (< 0)
   double horizon_s = 10;
 };
 

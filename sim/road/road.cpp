@@ -40,6 +40,13 @@ Road::Road(std::vector<RoadSegment> segments, double lane_width_m, RoadPose star
   length_m_ = s;
 }
 
+LaneBoundaries Road::BoundariesAt(double /*station_m*/) const {
+  const double half = lane_width_m_ / 2;
+  const double edge = markings.road_edge_offset_m;
+  return {half + (markings.left == LaneEdge::kRoadEdge ? edge : 0.0),
+          -half - (markings.right == LaneEdge::kRoadEdge ? edge : 0.0)};
+}
+
 RoadPose Road::PoseInSegment(const Built& b, double u) const {
   const RoadPose& p0 = b.start;
   RoadPose p;

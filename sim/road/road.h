@@ -30,10 +30,26 @@ struct RoadPoint {  // a ground point in road coordinates
   double curvature_1pm = 0;   // centreline curvature at the station
 };
 
-// How the lane's edges are painted (for the renderer; no effect on the model).
+// What bounds the lane on one side.
+enum class LaneEdge {
+  kSolid,     // a solid line
+  kDashed,    // a dashed line: a neighbouring lane lies beyond it (drawn by the renderer)
+  kRoadEdge,  // no marking: the paved road ends road_edge_offset_m beyond where the line would be
+};
+
 struct LaneMarkings {
-  bool left_dashed = false;   // a dashed left edge: a neighbouring lane lies beyond it
-  bool right_dashed = false;
+  LaneEdge left = LaneEdge::kSolid;
+  LaneEdge right = LaneEdge::kSolid;
+  double road_edge_offset_m = 0.25;  // kRoadEdge: distance of the road edge beyond the lane's nominal edge
+  bool left_dashed() const { return left == LaneEdge::kDashed; }
+  bool right_dashed() const { return right == LaneEdge::kDashed; }
+};
+
+// The lateral offsets (left positive) of what the lane keeping system keeps
+// the car between: the inner edges of the lines, or an unmarked road edge.
+struct LaneBoundaries {
+  double left_m = 0;   // > 0
+  double right_m = 0;  // < 0
 };
 
 class Road {
@@ -45,6 +61,9 @@ class Road {
   double lane_width_m() const { return lane_width_m_; }
   double length_m() const { return length_m_; }
   LaneMarkings markings;
+  // The lane's boundaries at a station (the lines' inner edges, or the road
+  // edge on an unmarked side).
+  LaneBoundaries BoundariesAt(double station_m) const;
   const std::vector<RoadSegment>& segments() const { return segments_; }
 
   RoadPose PoseAt(double station_m) const;

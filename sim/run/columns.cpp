@@ -33,6 +33,10 @@ const std::vector<Column>& TelemetryColumns() {
       {"heading_error_rad", [](T t) { return t.heading_error_rad; }},
       {"lane_departure", [](T t) { return t.lane_departure ? 1.0 : 0.0; }},
       {"edge_margin_m", [](T t) { return t.min_edge_margin_m; }},
+      {"front_edge_margin_m", [](T t) { return t.front_edge_margin_m; }},
+      {"estimated_driver_torque_nm", [](T t) { return t.estimated_driver_torque_nm; }},
+      {"drive_torque_fl_nm", [](T t) { return t.drive_torque_nm[0]; }},
+      {"drive_torque_fr_nm", [](T t) { return t.drive_torque_nm[1]; }},
 #define LKSIM_WHEEL_COLUMNS(sfx, i)                                                     \
   {"wheel_speed_" sfx "_radps", [](T t) { return t.vehicle.wheel_speed_radps[i]; }},    \
       {"fz_" sfx "_n", [](T t) { return t.forces.wheel[i].fz_n; }},                      \

@@ -16,7 +16,31 @@ constexpr double kLowSpeedDampingNspm = 770.0;
 
 double SmoothSign(double x, double width) { return std::tanh(x / width); }
 
+// Wheel positions in the body frame, left wheels at +y.
+std::array<double, 4> WheelX(const VehicleParams& p) {
+  return {p.cg_to_front_axle_m, p.cg_to_front_axle_m, -p.cg_to_rear_axle_m, -p.cg_to_rear_axle_m};
+}
+std::array<double, 4> WheelY(const VehicleParams& p) {
+  return {p.track_front_m / 2, -p.track_front_m / 2, p.track_rear_m / 2, -p.track_rear_m / 2};
+}
+
+// Wheel-centre velocity, body frame, rotated into the wheel frame by the
+// steer angle's cosine c and sine sn.
+void WheelFrameVelocity(const VehicleState& s, double px, double py, double c, double sn, double* vxw, double* vyw) {
+  const double vbx = s.vx_mps - s.yaw_rate_radps * py;
+  const double vby = s.vy_mps + s.yaw_rate_radps * px;
+  *vxw = c * vbx + sn * vby;
+  *vyw = -sn * vbx + c * vby;
+}
+
 }  // namespace
+
+void WheelCentreVelocity(const VehicleParams& p, const VehicleState& s, double delta, int wheel, double* vxw,
+                         double* vyw) {
+  const bool front = wheel < 2;
+  WheelFrameVelocity(s, WheelX(p)[wheel], WheelY(p)[wheel], front ? std::cos(delta) : 1.0,
+                     front ? std::sin(delta) : 0.0, vxw, vyw);
+}
 
 VehicleState::Vec VehicleState::Pack() const {
   Vec v;
@@ -76,10 +100,7 @@ VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& 
       fz_static[0] - dlong - dlat_f, fz_static[1] - dlong + dlat_f,
       fz_static[2] + dlong - dlat_r, fz_static[3] + dlong + dlat_r};
 
-  // Wheel positions in the body frame, left wheels at +y.
-  const std::array<double, 4> px = {a, a, -b, -b};
-  const std::array<double, 4> py = {p.track_front_m / 2, -p.track_front_m / 2,
-                                    p.track_rear_m / 2, -p.track_rear_m / 2};
+  const std::array<double, 4> px = WheelX(p), py = WheelY(p);
   const double cd = std::cos(u.road_wheel_angle_rad), sd = std::sin(u.road_wheel_angle_rad);
 
   VehicleState::Vec d = VehicleState::Vec::Zero();
@@ -88,11 +109,8 @@ VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& 
     const bool front = i < 2;
     const MfParams& tp = front ? p.tyre_front : p.tyre_rear;
     const double c = front ? cd : 1.0, sn = front ? sd : 0.0;
-    // Wheel-centre velocity, body frame, then rotated into the wheel frame.
-    const double vbx = s.vx_mps - r * py[i];
-    const double vby = s.vy_mps + r * px[i];
-    const double vxw = c * vbx + sn * vby;
-    const double vyw = -sn * vbx + c * vby;
+    double vxw, vyw;
+    WheelFrameVelocity(s, px[i], py[i], c, sn, &vxw, &vyw);
     const double fzi = std::max(fz[i], 0.0);
     const double re = MfEffectiveRollingRadius(tp, fzi);
     const double omega = s.wheel_speed_radps[i];

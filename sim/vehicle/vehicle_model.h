@@ -71,6 +71,11 @@ VehicleState VehicleAtSpeed(const VehicleParams& p, double speed_mps);
 // linearly implicit ROS34PW2 (integrator.h).
 void StepVehicle(const VehicleParams& p, VehicleState& s, const VehicleInputs& u, double dt_s);
 
+// Velocity of a wheel's centre in its own frame (x along the wheel heading,
+// y to its left), m/s, the front wheels steered by delta.
+void WheelCentreVelocity(const VehicleParams& p, const VehicleState& s, double road_wheel_angle_rad, int wheel,
+                         double* vx_wheel_mps, double* vy_wheel_mps);
+
 // Static vertical load of each wheel, N.
 std::array<double, 4> StaticWheelLoads(const VehicleParams& p);
 

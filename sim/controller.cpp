@@ -1,0 +1,138 @@
+#include "controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/pi.h"
+#include "lks/assist.h"
+#include "sensing.h"
+
+namespace lksim {
+namespace {
+
+struct TickInputs {
+  RoadView road;
+  LaneView lane;
+  double torsion_bar_nm = 0;
+  double command_angle_rad = 0;  // what lane keeping asks of the column now
+};
+
+TickInputs SenseAtTick(const Params& p, State& s) {
+  TickInputs in;
+  in.road = SenseRoad(p.road, p.vehicle, s.vehicle, s.station_m);
+  s.station_m = std::max(0.0, in.road.cg.station_m);
+  in.torsion_bar_nm = TorsionBarTorque(p.eps, s.eps);
+  return in;
+}
+
+void DetectAndPredict(const Params& p, double dt, State& s, TickInputs& in) {
+  const double driver = UpdateDriverTorqueEstimate(p.eps, s.driver_estimate, s.eps.steering_wheel_angle_rad,
+                                                   s.eps.steering_wheel_rate_radps, in.torsion_bar_nm, dt);
+  UpdateDetector(s.detector, driver, p.lks.torque_threshold_nm, p.lks.hands_off_hold_s, dt);
+  s.tlc_s = LaneCrossingTime(p.vehicle, s.vehicle, in.road, p.lks.tlc_horizon_s);
+  s.ldw_warning = s.tlc_s < p.lks.tlc_threshold_s;
+  const RoadView& r = in.road;
+  LaneView& l = in.lane;
+  l.speed_mps = std::hypot(s.vehicle.vx_mps, s.vehicle.vy_mps);
+  l.lateral_offset_m = r.cg.lateral_offset_m;
+  l.lateral_speed_mps = r.lateral_speed_mps;
+  l.road_curvature_1pm = r.cg.curvature_1pm;
+  // The accelerometer: the body's lateral acceleration as the load
+  // transfer sees it (20 ms of lag, like a filtered sensor).
+  l.lateral_accel_mps2 = s.vehicle.ay_lt_mps2;
+  l.left_margin_m = r.bounds.left_m - std::max(r.edge_offset_m[kFL], r.edge_offset_m[kRL]);
+  l.right_margin_m = std::min(r.edge_offset_m[kFR], r.edge_offset_m[kRR]) - r.bounds.right_m;
+  l.tlc_s = s.tlc_s;
+  in.command_angle_rad = LaneKeepingCommand(p.lks, p.vehicle, p.eps, p.road, s.vehicle, s.station_m, l, s.lane_keeping);
+}
+
+Mode Decide(const Params& p, const TickInputs& in, const State& s) {
+  ReleaseView r;
+  r.lateral_offset_m = in.road.cg.lateral_offset_m;
+  r.heading_error_rad = in.road.heading_error_rad;
+  r.lateral_speed_mps = in.road.lateral_speed_mps;
+  r.target_angle_rad = in.command_angle_rad;
+  r.tlc_wheels_straight_s = LaneCrossingTime(p.vehicle, s.vehicle, in.road, p.lks.tlc_horizon_s, true);
+  return DecideMode(p.lks, s.mode, s.detector.operating, s.tlc_s, r);
+}
+
+double AssistVoltage(const Params& p, State& s, double torsion_bar_nm, double dt) {
+  // Boost curve -> target current -> PWM voltage: feed-forward R I* + KE w
+  // (the motor's own static equation) plus an integral on the current error.
+  const EpsParams& e = p.eps;
+  const double assist = BoostCurve(e.assist, torsion_bar_nm, s.vehicle.vx_mps);
+  const double target = std::clamp(assist / (e.worm_gear_ratio * e.motor_torque_constant_nmpa), -e.current_limit_a,
+                                   e.current_limit_a);
+  const double ff = e.motor_resistance_ohm * target +
+                    e.motor_back_emf_vspradps * e.worm_gear_ratio * s.eps.lower_column_rate_radps;
+  return UpdateClampedPi({0, e.current_loop_ki_vpas}, target - s.eps.motor_current_a, dt, -e.supply_voltage_v,
+                         e.supply_voltage_v, s.current_error_integral_as, ff);
+}
+
+void Control(const Params& p, const TickInputs& in, Mode decided, double dt, State& s) {
+  LaneKeepingState& lk = s.lane_keeping;
+  const Mode previous = s.mode;
+  Mode next = decided;
+  // Letting go: lane_keep continues while the voltage ramps to 0, so the
+  // torsion bar gets no torque step; a new need for lane keeping, or the
+  // driver, ends the ramp at once.
+  bool releasing = lk.release_left_s > 0 && decided == Mode::kStandby;
+  if (previous == Mode::kLaneKeep && decided == Mode::kStandby && !releasing && p.lks.release_ramp_s > 0) {
+    lk.release_left_s = p.lks.release_ramp_s;
+    lk.release_from_v = s.motor_voltage_v;
+    releasing = true;
+  }
+  if (decided == Mode::kLaneKeep && lk.release_left_s > 0) {
+    BeginLaneKeeping(p.lks, p.eps, lk, s.eps.lower_column_angle_rad, s.eps.lower_column_rate_radps, s.motor_voltage_v);
+  }
+  if (!releasing) lk.release_left_s = 0;
+  if (releasing) next = Mode::kLaneKeep;
+
+  if (next != previous) {
+    if (next == Mode::kLaneKeep)
+      BeginLaneKeeping(p.lks, p.eps, lk, s.eps.lower_column_angle_rad, s.eps.lower_column_rate_radps, s.motor_voltage_v);
+    if (next == Mode::kAssist) s.current_error_integral_as = 0;
+  }
+
+  double u = 0;
+  if (next == Mode::kAssist) {
+    u = AssistVoltage(p, s, in.torsion_bar_nm, dt);
+  } else if (next == Mode::kLaneKeep && releasing) {
+    lk.release_left_s -= dt;
+    if (lk.release_left_s <= 1e-9) {
+      lk.release_left_s = 0;
+      next = Mode::kStandby;
+    } else {
+      u = lk.release_from_v * lk.release_left_s / p.lks.release_ramp_s;
+    }
+  } else if (next == Mode::kLaneKeep) {
+    UpdateDepartureKill(p.lks, p.vehicle, p.eps, in.lane, dt, lk);
+    IntegrateLateralError(p.lks, p.vehicle, p.eps, in.lane, dt, lk);
+    const double command =
+        LaneKeepingCommand(p.lks, p.vehicle, p.eps, p.road, s.vehicle, s.station_m, in.lane, lk);
+    u = LaneKeepingVoltage(p.lks, p.eps, lk, command, s.eps.lower_column_angle_rad, dt);
+  }
+  s.mode = next;
+  s.motor_voltage_v = std::clamp(u, -p.eps.supply_voltage_v, p.eps.supply_voltage_v);
+  s.target_steering_wheel_angle_rad = next == Mode::kLaneKeep ? lk.target_angle_rad : in.command_angle_rad;
+}
+
+}  // namespace
+
+void ControllerTick(const Params& p, State& s) {
+  const double dt = p.control_period_s();
+  const double delta = RoadWheelAngle(p, s, {}, s.time_s);
+  if (p.steering == SteeringInput::kDriverTorque) {
+    TickInputs in = SenseAtTick(p, s);
+    DetectAndPredict(p, dt, s, in);
+    Control(p, in, Decide(p, in, s), dt, s);
+  } else {
+    // Open loop, nothing here reads the road: TLC and LDW are evaluated for
+    // the output samples only (Observe), which keeps the plant cheap; the
+    // station (the projection hint) still follows the car.
+    s.station_m = std::max(0.0, p.road.Project(s.vehicle.x_m, s.vehicle.y_m, s.station_m).station_m);
+  }
+  if (p.speed.enabled) UpdateSpeedControl(p.speed, p.vehicle, s.vehicle, delta, s.time_s, dt, s.speed);
+}
+
+}  // namespace lksim

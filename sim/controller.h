@@ -1,0 +1,21 @@
+#pragma once
+// The controllers, run once per controller period (simulation.h gives the
+// order of a whole step). One tick, in this order:
+//   SenseAtTick       the EPS sensors (torsion-bar torque, steering-wheel and
+//                     column angles and rates) and the camera (the car's pose
+//                     on the road, its wheel edges against the lane);
+//   DetectAndPredict  the driver's torque estimated from the sensors, the
+//                     hands-on detector on it, TLC and the LDW warning;
+//   Decide            the coordinator: assist | lane_keep | standby;
+//   Control           the boost curve and current loop (assist), lane
+//                     keeping's target and angle loop (lane_keep, including
+//                     its ramp when letting go), or nothing (standby):
+//                     the motor voltage, clamped, held until the next tick;
+//   speed control     the speed PI and traction control: the drive torques.
+#include "simulation.h"
+
+namespace lksim {
+
+void ControllerTick(const Params& p, State& s);
+
+}  // namespace lksim

@@ -1,0 +1,92 @@
+#include "plant.h"
+
+#include <Eigen/LU>
+
+#include "integrator.h"
+
+namespace lksim {
+namespace {
+
+constexpr int kVehicleSize = VehicleState::kSize;
+constexpr int kPlantSize = kVehicleSize + 4;  // + theta_s, omega_s, theta_d, omega_d
+using PlantVec = Eigen::Matrix<double, kPlantSize, 1>;
+
+PlantVec PackPlant(const State& s) {
+  PlantVec y;
+  y.head<kVehicleSize>() = s.vehicle.Pack();
+  y.tail<4>() << s.eps.steering_wheel_angle_rad, s.eps.steering_wheel_rate_radps,
+      s.eps.lower_column_angle_rad, s.eps.lower_column_rate_radps;
+  return y;
+}
+
+void UnpackPlant(const PlantVec& y, State& s) {
+  s.vehicle.Unpack(y.head<kVehicleSize>());
+  s.eps.steering_wheel_angle_rad = y[kVehicleSize];
+  s.eps.steering_wheel_rate_radps = y[kVehicleSize + 1];
+  s.eps.lower_column_angle_rad = y[kVehicleSize + 2];
+  s.eps.lower_column_rate_radps = y[kVehicleSize + 3];
+}
+
+PlantVec CoupledDerivative(const Params& p, const State& s, double driver_torque,
+                           VehicleStiffJacobian* jac = nullptr) {
+  VehicleOutputs f;
+  const double delta = s.eps.lower_column_angle_rad / p.vehicle.steering_ratio;
+  PlantVec d;
+  d.head<kVehicleSize>() = VehicleDerivative(p.vehicle, s.vehicle, VehicleInputsFor(p, s, delta), &f, jac);
+  const EpsMechDerivative e =
+      EpsDerivative(p.eps, s.eps, driver_torque, RoadTorque(p, f), p.vehicle.steering_lock_rad);
+  d.tail<4>() << e.d_theta_s, e.d_omega_s, e.d_theta_d, e.d_omega_d;
+  return d;
+}
+
+}  // namespace
+
+VehicleInputs VehicleInputsFor(const Params& p, const State& s, double delta) {
+  VehicleInputs u;
+  u.friction = p.friction;
+  u.road_wheel_angle_rad = delta;
+  u.drive_torque_nm[kFL] = s.speed.drive_torque_nm[kFL];
+  u.drive_torque_nm[kFR] = s.speed.drive_torque_nm[kFR];
+  return u;
+}
+
+double RoadTorque(const Params& p, const VehicleOutputs& f) {
+  double m = 0;
+  for (int i : {kFL, kFR}) m += f.wheel[i].mz_nm - p.eps.mechanical_trail_m * f.wheel[i].fy_n;
+  return -m / p.vehicle.steering_ratio;
+}
+
+void IntegrateCoupled(const Params& p, State& s, double driver_torque) {
+  const double h = p.dt_s;
+  s.eps.motor_current_a = StepCurrent(p.eps, s.eps.motor_current_a, s.motor_voltage_v,
+                                      s.eps.lower_column_rate_radps, h / 2);
+  State tmp = s;
+  VehicleStiffJacobian jac;
+  const PlantVec f0 = CoupledDerivative(p, s, driver_torque, &jac);
+  auto f = [&](const PlantVec& y) {
+    UnpackPlant(y, tmp);
+    return CoupledDerivative(p, tmp, driver_torque);
+  };
+  const double lock = p.vehicle.steering_lock_rad;
+  if (Rk4StableFor(jac, h) && ColumnRk4StableFor(p.eps, s.eps, lock, h)) {
+    UnpackPlant(Rk4Step(PackPlant(s), f0, h, f), s);
+  } else {
+    // The column's block of I - g h J, inverted once per step (4x4, closed form).
+    const double gh = kRos34Pw2.gamma * h;
+    const Eigen::Matrix4d column_w_inverse =
+        (Eigen::Matrix4d::Identity() - gh * EpsJacobian(p.eps, s.eps, lock)).inverse();
+    UnpackPlant(RosenbrockWStep(kRos34Pw2, PackPlant(s), f0, h, f,
+                                [&](PlantVec v) {
+                                  VehicleState::Vec head = v.head<kVehicleSize>();
+                                  SolveVehicleStiff(jac, gh, head);
+                                  v.head<kVehicleSize>() = head;
+                                  v.tail<4>() = column_w_inverse * v.tail<4>();
+                                  return v;
+                                }),
+                s);
+  }
+  s.eps.motor_current_a = StepCurrent(p.eps, s.eps.motor_current_a, s.motor_voltage_v,
+                                      s.eps.lower_column_rate_radps, h / 2);
+}
+
+}  // namespace lksim

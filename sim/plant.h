@@ -1,0 +1,19 @@
+#pragma once
+// The plant's step: the 7-DOF vehicle coupled with the EPS column and motor,
+// over one integration step with the controllers' outputs held.
+#include "simulation.h"
+
+namespace lksim {
+
+// The vehicle's inputs for the state's held drive torques and angle delta.
+VehicleInputs VehicleInputsFor(const Params& p, const State& s, double road_wheel_angle_rad);
+
+// Column torque from the road: the front tyres' moments about the kingpins,
+// Mz - trail * Fy, through the steering ratio. Positive resists positive theta_d.
+double RoadTorque(const Params& p, const VehicleOutputs& f);
+
+// Advances vehicle, column and motor current over dt_s with the driver's
+// torque Th held (simulation.h, step 4).
+void IntegrateCoupled(const Params& p, State& s, double driver_torque_nm);
+
+}  // namespace lksim

@@ -1,0 +1,178 @@
+#include "envelope.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "io/scenario_loader.h"
+#include "lks/lane_keeping.h"
+#include "run/runner.h"
+#include "sensing.h"
+
+namespace lksim::test {
+namespace {
+
+constexpr double kPushStartAfterArcS = 4.0;  // the push starts once lane keeping holds the arc
+constexpr double kSettleS = 40.0;            // time after the push for recovery and settling
+constexpr double kTightestRadiusM = 30.0;
+// The criterion's numbers (docs/model.md, "Lane keeping across the envelope").
+constexpr double kKillAccelMps2 = 3.0;       // lane keeping's lateral-acceleration limit
+constexpr double kNcapMarginM = 0.3;         // Euro NCAP's LKA pass line, DTLE >= -0.3 m
+// Settled: over the last kSettledWindowS of the run every wheel is inside
+// the lane and the car moves across it at most this fast (the top of Euro
+// NCAP's LKA grid: anything faster is a departure under way), and after the
+// release lane keeping starts at most kMaxActivations times (no ping-pong).
+// Not "centred": a lane keeping assistant acts on TLC, and a car drifting
+// slowly in its lane may need an intervention only later.
+constexpr double kSettledWindowS = 5.0;
+constexpr double kSettledLateralSpeedMps = 0.5;
+constexpr int kMaxActivations = 3;
+
+struct Geometry {
+  double straight_m, clothoid_m, arc_m, push_start_s, duration_s;
+};
+
+Geometry GeometryOf(const EnvelopeCase& c) {
+  const double v = c.speed_kmh / 3.6;
+  Geometry g;
+  g.straight_m = std::max(20.0, 2 * v);
+  // A transition curve whose lateral jerk is 1 m/s^3, as road design uses.
+  g.clothoid_m = c.curve_accel_mps2 == 0 ? 0 : std::max(10.0, v * std::fabs(c.curve_accel_mps2));
+  const double to_push = (g.straight_m + g.clothoid_m) / v + kPushStartAfterArcS;
+  g.push_start_s = to_push;
+  g.duration_s = to_push + c.push_s + 0.2 + kSettleS;
+  g.arc_m = v * g.duration_s + 100;
+  return g;
+}
+
+}  // namespace
+
+std::string EnvelopeCase::Describe() const {
+  std::ostringstream ss;
+  ss << speed_kmh << " km/h, curve " << curve_accel_mps2 << " m/s^2, mu " << friction << ", push " << push_nm
+     << " N m for " << push_s << " s";
+  return ss.str();
+}
+
+std::vector<std::string> EnvelopeCase::Sets() const {
+  const Geometry g = GeometryOf(*this);
+  const double v = speed_kmh / 3.6;
+  std::ostringstream road;
+  road << "road.segments=[{\"type\":\"straight\",\"length_m\":" << g.straight_m << "}";
+  if (curve_accel_mps2 != 0) {
+    // Roads turn no tighter than 30 m (a town street's minimum radius): at
+    // low speed that caps the curve's lateral acceleration (0.26 m/s^2 at
+    // 10 km/h, 3 m/s^2 from 34 km/h up).
+    const double radius = std::copysign(std::max(kTightestRadiusM, v * v / std::fabs(curve_accel_mps2)), curve_accel_mps2);
+    road << ",{\"type\":\"clothoid\",\"length_m\":" << g.clothoid_m
+         << ",\"start_radius_m\":\"inf\",\"end_radius_m\":" << radius << "}"
+         << ",{\"type\":\"arc\",\"length_m\":" << g.arc_m << ",\"radius_m\":" << radius << "}";
+  } else {
+    road << ",{\"type\":\"straight\",\"length_m\":" << g.arc_m << "}";
+  }
+  road << "]";
+  const double t0 = g.push_start_s;
+  std::ostringstream torque;
+  torque << "driver.torque_nm=[[0,0],[" << t0 << ",0],[" << t0 + 0.1 << "," << push_nm << "],[" << t0 + 0.1 + push_s
+         << "," << push_nm << "],[" << t0 + 0.2 + push_s << ",0]]";
+  return {"duration_s=" + std::to_string(g.duration_s), "vehicle.speed_kmh=" + std::to_string(speed_kmh),
+          "road.friction=" + std::to_string(friction), road.str(), torque.str()};
+}
+
+EnvelopeResult RunEnvelopeCase(const EnvelopeCase& c) {
+  EnvelopeResult r;
+  const Scenario sc = LoadScenario("paper_case1_straight", c.Sets());
+  const Params& p = sc.params;
+  std::vector<Telemetry> rows;
+  try {
+    RunScenario(sc, [&](const Telemetry& t) { rows.push_back(t); });
+  } catch (const NumericalError& e) {
+    r.finite = false;
+    r.why = e.what();
+    return r;
+  }
+  // The release: the last sample with the driver's torque on.
+  size_t release = 0;
+  for (size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].driver_torque_nm != 0) release = i;
+  const Telemetry& at = rows[release];
+  double last_torque_s = -1e9;
+  for (const Telemetry& t : rows) {
+    if (t.driver_torque_nm != 0) last_torque_s = t.time_s;
+    // Two controller periods of slack: the detector ticks at 100 Hz.
+    if (t.driver_operating && t.time_s > last_torque_s + p.lks.hands_off_hold_s + 0.025) r.false_hands_on = true;
+  }
+
+  // The side the car went out on after the release, and how far.
+  size_t peak = release;
+  double worst = 1e300;
+  for (size_t i = release; i < rows.size(); ++i)
+    if (rows[i].min_edge_margin_m < worst) worst = rows[i].min_edge_margin_m, peak = i;
+  r.excursion_m = -worst;
+  const double side = rows[peak].lateral_offset_m > 0 ? 1.0 : -1.0;  // +1: out on the left
+
+  // What physics allows: at the release the car is at margin m_r from that
+  // side's boundary, moving towards it at v_r. It keeps going for the hold
+  // time plus the actuator's latency (the target's travel at the rate cap,
+  // the angle loop's 1/w_c and the vehicle's lateral lag), accelerating out
+  // at a_out: the larger of what it did at the release (the free wheel is
+  // still on its way back from where the driver left it) and, on a curve
+  // whose outside is that side, v^2/R (a car going straight). Then lane
+  // keeping kills the lateral speed at 3 m/s^2; plus NCAP's 0.3 m.
+  const RoadView view = SenseRoad(p.road, p.vehicle, at.vehicle, at.station_m);
+  const double margin = side > 0 ? view.bounds.left_m - std::max(view.edge_offset_m[kFL], view.edge_offset_m[kRL])
+                                 : std::min(view.edge_offset_m[kFR], view.edge_offset_m[kRR]) - view.bounds.right_m;
+  const double v_r = std::max(0.0, side * view.lateral_speed_mps);
+  const double speed = std::hypot(at.vehicle.vx_mps, at.vehicle.vy_mps);
+  const double curve_out = side * view.cg.curvature_1pm < 0 ? speed * speed * std::fabs(view.cg.curvature_1pm) : 0.0;
+  const double release_out = side * (at.forces.ay_mps2 - speed * speed * view.cg.curvature_1pm);
+  const double a_out = std::max(curve_out, release_out);
+  const double travel = std::fabs(SteeringForCurvature(p.vehicle, LateralModelOf(p.vehicle), speed,
+                                                        view.cg.curvature_1pm + side * -kKillAccelMps2 /
+                                                                                    (speed * speed)) -
+                                  at.eps.lower_column_angle_rad) /
+                        p.lks.max_target_rate_radps;
+  const double angle_loop = p.lks.pid.kp > 0 ? 1.0 / 15.0 : 1.0;
+  const double latency = travel + angle_loop + std::max(0.0, VehicleLateralLag(p.vehicle, LateralModelOf(p.vehicle), speed));
+  const double tau = p.lks.hands_off_hold_s + latency;
+  const double v_kill = v_r + a_out * tau;
+  r.allowed_m = std::max(0.0, -margin + v_r * tau + 0.5 * a_out * tau * tau) + v_kill * v_kill / (2 * kKillAccelMps2) +
+                kNcapMarginM;
+
+  // Back in the lane after the peak, and in it to the end.
+  size_t back = rows.size();
+  for (size_t i = peak; i < rows.size(); ++i)
+    if (rows[i].min_edge_margin_m >= 0) {
+      back = i;
+      break;
+    }
+  r.back_in_lane = back < rows.size();
+  for (size_t i = back; i < rows.size(); ++i)
+    if (rows[i].min_edge_margin_m < 0) r.back_in_lane = false;
+  bool settled = true;
+  int activations = 0;
+  for (size_t i = release + 1; i < rows.size(); ++i)
+    if (rows[i].mode == Mode::kLaneKeep && rows[i - 1].mode != Mode::kLaneKeep) ++activations;
+  if (activations > kMaxActivations) settled = false;
+  for (const Telemetry& t : rows) {
+    if (t.time_s < rows.back().time_s - kSettledWindowS) continue;
+    const RoadView v = SenseRoad(p.road, p.vehicle, t.vehicle, t.station_m);
+    if (t.min_edge_margin_m < 0 || std::fabs(v.lateral_speed_mps) > kSettledLateralSpeedMps) settled = false;
+    r.final_offset_m = t.lateral_offset_m;
+    r.final_lateral_speed_mps = v.lateral_speed_mps;
+  }
+
+  std::ostringstream why;
+  if (r.false_hands_on) why << "false hands-on detection; ";
+  if (r.excursion_m > r.allowed_m)
+    why << "excursion " << r.excursion_m << " m past the line, physics allows " << r.allowed_m << " m; ";
+  if (!r.back_in_lane) why << "not back in the lane to stay; ";
+  if (!settled)
+    why << "not settled: " << activations << " activations; in the last " << kSettledWindowS << " s ends at offset "
+        << r.final_offset_m << " m, lateral speed " << r.final_lateral_speed_mps << " m/s; ";
+  r.why = why.str();
+  r.pass = r.why.empty();
+  return r;
+}
+
+}  // namespace lksim::test

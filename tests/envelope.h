@@ -1,0 +1,36 @@
+#pragma once
+// Lane keeping across the envelope (issue: speeds 10-130 km/h, straights and
+// curves up to 3 m/s^2, mu 0.6-1.0, driver pushes up to +-3.5 N m for up to
+// 1.5 s): one case as a scenario, run, and judged by the criterion below.
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+
+namespace lksim::test {
+
+struct EnvelopeCase {
+  double speed_kmh = 72;
+  double curve_accel_mps2 = 0;  // the arc's v^2 / R, signed: positive turns left; 0 a straight
+  double friction = 1.0;
+  double push_nm = 0;           // the driver's torque (positive steers left)...
+  double push_s = 0;            // ...held this long (0.1 s ramps either side)
+  std::string Describe() const;
+  std::vector<std::string> Sets() const;  // --set overrides of paper_case1_straight
+};
+
+// What the run showed, and whether it passes; `why` says what failed.
+struct EnvelopeResult {
+  bool finite = true;
+  bool false_hands_on = false;   // the detector read a driver more than the hold time after Th returned to 0
+  double excursion_m = 0;        // after the release: how far a wheel got past the lane boundary (<= 0: never past)
+  double allowed_m = 0;          // what physics allows (EnvelopeAllowance)
+  bool back_in_lane = false;     // after the excursion, all wheels inside again, and stayed inside to the end
+  double final_offset_m = 0, final_lateral_speed_mps = 0;
+  bool pass = false;
+  std::string why;
+};
+
+EnvelopeResult RunEnvelopeCase(const EnvelopeCase& c);
+
+}  // namespace lksim::test
