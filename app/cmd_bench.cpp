@@ -72,15 +72,13 @@ int CmdBench(const Args& args) {
       rtf.push_back(sc.duration_s / std::max(wall, 1e-9));
     }
     // The plant alone: the integration steps (and the controllers in them),
-    // no telemetry; the final state is checked so the work is not optimised away.
+    // no telemetry; the runner checks every state, as every run does.
     for (long k = 0; k < repeat; ++k) {
-      const Params& p = sc.params;
-      State s = sc.Start(p);
-      const long steps = std::lround(sc.duration_s / p.dt_s);
+      Runner runner(sc);
+      const long steps = std::lround(sc.duration_s / runner.params().dt_s);
       const auto t0 = std::chrono::steady_clock::now();
-      for (long i = 0; i < steps; ++i) Step(p, s);
+      for (long i = 0; i < steps; ++i) runner.Step();
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (!FirstNonFinite(s).empty()) throw NumericalError(s.time_s, FirstNonFinite(s));
       plant.push_back(sc.duration_s / std::max(wall, 1e-9));
     }
     std::sort(rtf.begin(), rtf.end());

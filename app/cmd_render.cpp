@@ -149,10 +149,8 @@ int CmdRender(const Args& args) {
   if (a.Has("--frames")) std::filesystem::create_directories(*a.Value("--frames"));
   Offscreen gl(sc.params, fi.camera.width_px, fi.camera.height_px);
 
-  Params p = sc.params;
-  State s = sc.Start(p);
-  std::vector<Telemetry> history{Observe(p, s)};
-  const int every = sc.OutputEverySteps();
+  Runner runner(sc);
+  std::vector<Telemetry> history{runner.Observe()};
   Progress progress(static_cast<long>(frame_times.size()));
   g_stop_signal = 0;
   std::signal(SIGINT, OnStopSignal);
@@ -165,13 +163,8 @@ int CmdRender(const Args& args) {
                    frame_times.size(), a.Has("--video") ? "no video written" : "frames so far kept");
       return 128 + sig;
     }
-    while (s.time_s < frame_times[f] - 1e-9) {
-      Step(p, s);
-      const std::string bad = FirstNonFinite(s);
-      if (!bad.empty()) throw NumericalError(s.time_s, bad);
-      if (s.step_index % every == 0) history.push_back(Observe(p, s));
-    }
-    if (std::fabs(history.back().time_s - s.time_s) > 1e-9) history.push_back(Observe(p, s));
+    runner.StepUntil(frame_times[f], [&](const Telemetry& t) { history.push_back(t); });
+    if (std::fabs(history.back().time_s - runner.state().time_s) > 1e-9) history.push_back(runner.Observe());
     fi.history = &history;
     fi.trail = TrailOf(history);
     ComposeFrame(*gl.renderer, *gl.ui, fi);

@@ -219,6 +219,8 @@ int Run(const std::vector<std::string>& args) {
 
       // Input is read before the physics of this frame: it acts within one frame.
       app.session->Advance(bench_frames > 0 ? 1.0 / 60 : std::min(wall_dt, 0.25));
+      if (!app.session->halted().empty())
+        app.ui.message = "stopped: " + app.session->halted() + " (R restarts, Back 2 s rewinds)";
 
       int fw = 0, fh = 0;
       glfwGetFramebufferSize(win, &fw, &fh);

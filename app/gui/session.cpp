@@ -7,7 +7,7 @@
 
 namespace lksim {
 
-Session::Session(Scenario sc) { Load(std::move(sc)); }
+Session::Session(Scenario sc) : sc_(sc), runner_(sc_) { Load(std::move(sc)); }
 
 void Session::Load(Scenario sc) {
   sc_ = std::move(sc);
@@ -15,38 +15,45 @@ void Session::Load(Scenario sc) {
 }
 
 void Session::Reset() {
-  params_ = sc_.params;
-  state_ = sc_.Start(params_);
+  runner_ = Runner(sc_);
+  halted_.clear();
   debt_s_ = 0;
   input.key_torque_nm = 0;
-  history_.assign(1, Observe(params_, state_));
-  rewind_.assign(1, state_);
+  history_.assign(1, runner_.Observe());
+  rewind_.assign(1, runner_.state());
 }
 
 double Session::DriverTorque() const {
   if (input.hands_off) return 0;
+  const Params& p = runner_.params();
   double th = input.key_torque_nm + input.slider_nm + input.wheel_drag_nm + input.joystick_nm;
-  if (input.use_script) th += params_.driver_torque_nm.At(state_.time_s + 0.5 * params_.dt_s);
+  if (input.use_script) th += p.driver_torque_nm.At(runner_.state().time_s + 0.5 * p.dt_s);
   return std::clamp(th, -50.0, 50.0);
 }
 
 void Session::StepPhysics() {
+  if (!halted_.empty()) return;
+  const double dt = runner_.params().dt_s;
   // The arrow keys ramp the keyboard torque towards +-level.
   const double target = input.key_direction * input.key_level_nm;
   const double rate = input.key_level_nm / std::max(input.key_ramp_s, 1e-3);
-  input.key_torque_nm += std::clamp(target - input.key_torque_nm, -rate * params_.dt_s, rate * params_.dt_s);
+  input.key_torque_nm += std::clamp(target - input.key_torque_nm, -rate * dt, rate * dt);
   Inputs in;
   in.override_driver_torque = true;
   in.driver_torque_nm = DriverTorque();
-  Step(params_, state_, in);
-  if (!FirstNonFinite(state_).empty()) {  // never show or log a broken state
-    Reset();
+  try {
+    runner_.Step(in);
+  } catch (const NumericalError& e) {
+    // Never show or log a broken state: stop on the last finite one and say why.
+    halted_ = e.what();
+    paused = true;
     return;
   }
-  if (state_.step_index % sc_.OutputEverySteps() == 0) Record();
-  const int per_rewind = std::max(1, static_cast<int>(std::lround(0.1 / params_.dt_s)));
-  if (state_.step_index % per_rewind == 0) {
-    rewind_.push_back(state_);
+  const State& s = runner_.state();
+  if (runner_.AtOutputSample()) Record();
+  const int per_rewind = std::max(1, static_cast<int>(std::lround(0.1 / dt)));
+  if (s.step_index % per_rewind == 0) {
+    rewind_.push_back(s);
     while (rewind_.size() > 101) rewind_.pop_front();
   }
 }
@@ -55,8 +62,8 @@ void Session::Record() {
   Inputs in;
   in.override_driver_torque = true;
   in.driver_torque_nm = DriverTorque();
-  history_.push_back(Observe(params_, state_, in));
-  const double keep_from = state_.time_s - 60;
+  history_.push_back(runner_.Observe(in));
+  const double keep_from = runner_.state().time_s - 60;
   if (history_.front().time_s < keep_from - 5) {
     const auto it = std::lower_bound(history_.begin(), history_.end(), keep_from,
                                      [](const Telemetry& t, double v) { return t.time_s < v; });
@@ -70,11 +77,12 @@ void Session::Record() {
 
 int Session::Advance(double wall_dt_s) {
   if (paused) return 0;
+  const double dt = runner_.params().dt_s;
   debt_s_ = std::min(debt_s_ + wall_dt_s * std::clamp(speed_factor, 0.1, 10.0), max_frame_sim_s);
   int steps = 0;
-  while (debt_s_ >= params_.dt_s) {
+  while (debt_s_ >= dt && !paused) {
     StepPhysics();
-    debt_s_ -= params_.dt_s;
+    debt_s_ -= dt;
     ++steps;
   }
   return steps;
@@ -83,10 +91,11 @@ int Session::Advance(double wall_dt_s) {
 void Session::StepOnce() { StepPhysics(); }
 
 void Session::Rewind(double seconds) {
-  const double target = state_.time_s - seconds;
+  const double target = runner_.state().time_s - seconds;
   while (rewind_.size() > 1 && rewind_.back().time_s > target + 1e-9) rewind_.pop_back();
-  state_ = rewind_.back();
-  while (history_.size() > 1 && history_.back().time_s > state_.time_s + 1e-9) history_.pop_back();
+  runner_.Restore(rewind_.back());
+  halted_.clear();
+  while (history_.size() > 1 && history_.back().time_s > runner_.state().time_s + 1e-9) history_.pop_back();
   debt_s_ = 0;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "run/runner.h"
 #include "scenario/scenario.h"
 
 namespace lksim {
@@ -45,8 +46,12 @@ class Session {
   const Telemetry& Now() const { return history_.back(); }
   const std::vector<Telemetry>& History() const { return history_; }
   const Scenario& scenario() const { return sc_; }
-  Params& params() { return params_; }  // live tuning: takes effect at the next step
-  const State& state() const { return state_; }
+  Params& params() { return runner_.params(); }  // live tuning: takes effect at the next step
+  const State& state() const { return runner_.state(); }
+  // Non-empty once the run has stopped on a non-finite state (the runner's
+  // diagnostic); the session is then paused on the last finite state until
+  // Reset() or Rewind().
+  const std::string& halted() const { return halted_; }
 
   // Opens the CSV log (same columns as lksim run); rows are flushed as written.
   void OpenLog(const std::string& path);
@@ -61,8 +66,8 @@ class Session {
   void StepPhysics();
   void Record();
   Scenario sc_;
-  Params params_;
-  State state_;
+  Runner runner_;
+  std::string halted_;
   double debt_s_ = 0;
   std::vector<Telemetry> history_;   // output samples, the last 60 s
   std::deque<State> rewind_;         // a state every 0.1 s, the last 10 s

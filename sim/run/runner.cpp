@@ -3,31 +3,62 @@
 #include <cmath>
 
 namespace lksim {
+namespace {
+
+// The scenario's parameters at another step, controllers and outputs at
+// their own rates; returns the output spacing in steps.
+int Retime(Params& p, int every, double dt_s) {
+  if (!(dt_s > 0)) return every;
+  const double ratio = p.dt_s / dt_s;
+  p.control_every_steps = std::max(1, static_cast<int>(std::lround(p.control_every_steps * ratio)));
+  p.dt_s = dt_s;
+  return std::max(1, static_cast<int>(std::lround(every * ratio)));
+}
+
+Params RetimedParams(const Scenario& sc, double dt_s, int* every) {
+  Params p = sc.params;
+  *every = Retime(p, sc.OutputEverySteps(), dt_s);
+  return p;
+}
+
+}  // namespace
+
+Runner::Runner(Params params, State start, int output_every_steps)
+    : params_(std::move(params)), state_(std::move(start)), output_every_(std::max(1, output_every_steps)) {}
+
+Runner::Runner(const Scenario& sc, double dt_override_s) : output_every_(1) {
+  params_ = RetimedParams(sc, dt_override_s, &output_every_);
+  state_ = sc.Start(params_);
+}
+
+void Runner::Step(const Inputs& in) {
+  State next = state_;
+  lksim::Step(params_, next, in);
+  const std::string bad = FirstNonFinite(next);
+  if (!bad.empty()) throw NumericalError(next.time_s, bad);
+  state_ = next;
+}
+
+void Runner::StepUntil(double time_s, const std::function<void(const Telemetry&)>& sink) {
+  while (state_.time_s < time_s - 1e-9) {
+    Step();
+    if (sink && AtOutputSample()) sink(Observe());
+  }
+}
 
 Summary RunScenario(const Scenario& sc, const TelemetrySink& sink, double dt_override_s) {
-  Params p = sc.params;
-  int every = sc.OutputEverySteps();
-  if (dt_override_s > 0) {
-    const double ratio = p.dt_s / dt_override_s;
-    every = std::max(1, static_cast<int>(std::lround(every * ratio)));
-    p.control_every_steps = std::max(1, static_cast<int>(std::lround(p.control_every_steps * ratio)));
-    p.dt_s = dt_override_s;
-  }
-  const long total_steps = std::lround(sc.duration_s / p.dt_s);
-  State s = sc.Start(p);
+  Runner runner(sc, dt_override_s);
   Summary sum;
   sum.scenario = sc.name;
-  auto emit = [&] {
-    const Telemetry t = Observe(p, s);
+  auto emit = [&](const Telemetry& t) {
     sum.Add(t);
     if (sink) sink(t);
   };
-  emit();
+  emit(runner.Observe());
+  const long total_steps = std::lround(sc.duration_s / runner.params().dt_s);
   for (long k = 1; k <= total_steps; ++k) {
-    Step(p, s);
-    const std::string bad = FirstNonFinite(s);
-    if (!bad.empty()) throw NumericalError(s.time_s, bad);
-    if (k % every == 0) emit();
+    runner.Step();
+    if (runner.AtOutputSample()) emit(runner.Observe());
   }
   sum.steps = total_steps;
   return sum;

@@ -1,6 +1,9 @@
 #pragma once
-// Runs a scenario from t = 0 to its duration, handing every output sample to a
-// sink, and stops with a diagnostic if the state turns non-finite.
+// The one stepping loop. Every front end (lksim run, render, bench, sweep,
+// the window, the tests) steps a scenario through a Runner: it advances the
+// state, checks it after every step, and says when an output sample is due.
+// A state that turns non-finite is never kept: Step() throws NumericalError
+// and the runner still holds the last finite state.
 
 #include <functional>
 #include <stdexcept>
@@ -22,11 +25,39 @@ class NumericalError : public std::runtime_error {
   std::string variable;
 };
 
+class Runner {
+ public:
+  // Starts at `start`, with an output sample every `output_every_steps`.
+  Runner(Params params, State start, int output_every_steps);
+  // A scenario's run: its start state; `dt_override_s` > 0 runs with another
+  // step (convergence checks), keeping the controller and output times.
+  explicit Runner(const Scenario& sc, double dt_override_s = 0);
+
+  // One integration step. Throws NumericalError (and keeps the previous
+  // state) if the new state is not finite.
+  void Step(const Inputs& in = {});
+  // Steps until time_s (within rounding); the sink sees each output sample.
+  void StepUntil(double time_s, const std::function<void(const Telemetry&)>& sink = nullptr);
+  // True when the state just reached is an output sample.
+  bool AtOutputSample() const { return state_.step_index % output_every_ == 0; }
+  Telemetry Observe(const Inputs& in = {}) const { return lksim::Observe(params_, state_, in); }
+
+  const State& state() const { return state_; }
+  void Restore(const State& s) { state_ = s; }  // rewind, restart
+  const Params& params() const { return params_; }
+  Params& params() { return params_; }  // live tuning: takes effect at the next step
+  int output_every_steps() const { return output_every_; }
+
+ private:
+  Params params_;
+  State state_;
+  int output_every_;
+};
+
 using TelemetrySink = std::function<void(const Telemetry&)>;
 
-// The sink sees the t = 0 sample first, then one every OutputEverySteps().
-// `dt_override_s` > 0 runs with another step (convergence checks), keeping the
-// output times.
+// Runs a scenario from t = 0 to its duration through a Runner. The sink sees
+// the t = 0 sample first, then one every OutputEverySteps().
 Summary RunScenario(const Scenario& sc, const TelemetrySink& sink, double dt_override_s = 0);
 
 }  // namespace lksim
