@@ -15,7 +15,8 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "io/scenario_loader.h"
-#include "osmesa_context.h"
+#include "offscreen.h"
+#include "progress.h"
 #include "render/frame.h"
 #include "render/hud.h"
 #include "run/runner.h"
@@ -71,45 +72,6 @@ std::string ScenarioPath(const CliArgs& a) {
   return a.positionals().empty() ? DefaultScenarioPath() : a.positionals()[0];
 }
 
-// Progress on stderr: a bar on a terminal, a line every 10 % otherwise.
-class Progress {
- public:
-  explicit Progress(long total) : total_(total), tty_(isatty(2)) {}
-  void Update(long done) {
-    const int pct = static_cast<int>(100 * done / std::max(1L, total_));
-    if (tty_) {
-      const int bars = pct / 4;
-      std::fprintf(stderr, "\r[%-25s] %3d%% (%ld/%ld frames)", std::string(bars, '#').c_str(), pct, done, total_);
-      if (done == total_) std::fprintf(stderr, "\n");
-    } else if (pct / 10 != last_ / 10 || done == total_) {
-      std::fprintf(stderr, "lksim: render: %d%% (%ld/%ld frames)\n", pct, done, total_);
-    }
-    last_ = pct;
-  }
-
- private:
-  long total_;
-  bool tty_;
-  int last_ = -1;
-};
-
-// The offscreen pipeline: context, renderer with the shipped car, ImGui.
-struct Offscreen {
-  std::unique_ptr<OsMesaContext> ctx;
-  std::unique_ptr<Renderer> renderer;
-  std::unique_ptr<ImGuiLayer> ui;
-  Offscreen(const Params& p, int w, int h) {
-    ctx = std::make_unique<OsMesaContext>(w, h);
-    renderer = std::make_unique<Renderer>(LoadVehicleModel("assets/models/compact_car.obj", WheelHubs(p.vehicle)));
-    ui = std::make_unique<ImGuiLayer>();
-  }
-};
-
-Image Checked(Image img) {
-  if (IsUniform(img)) throw std::runtime_error("rendered a blank frame (uniform colour): the GL context is not drawing");
-  return img;
-}
-
 }  // namespace
 
 int CmdRender(const Args& args) {
@@ -151,7 +113,7 @@ int CmdRender(const Args& args) {
 
   Runner runner(sc);
   std::vector<Telemetry> history{runner.Observe()};
-  Progress progress(static_cast<long>(frame_times.size()));
+  Progress progress("render", "frames", static_cast<long>(frame_times.size()));
   g_stop_signal = 0;
   std::signal(SIGINT, OnStopSignal);
   std::signal(SIGTERM, OnStopSignal);

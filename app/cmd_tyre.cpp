@@ -5,6 +5,7 @@
 
 #include "atomic_file.h"
 #include "cli_args.h"
+#include "run/runner.h"
 #include "commands.h"
 #include "csv_writer.h"
 #include "io/tir_reader.h"
@@ -54,10 +55,18 @@ int CmdTyre(const Args& args) {
   in.gamma_rad = a.Number("--gamma-deg", 0) * kDegToRad;
   in.vx_mps = a.Number("--vx", p.LONGVL);
   in.friction = a.Number("--friction", 1.0);
-  if (in.friction < 0) throw UsageError{"--friction must be >= 0"};
+  if (!(in.friction >= 0 && in.friction <= 10)) throw UsageError{"--friction must be in [0, 10]"};
+  for (double v : {in.fz_n, in.alpha_rad, in.kappa, in.gamma_rad, in.vx_mps})
+    if (!std::isfinite(v) || std::fabs(v) > 1e9) throw UsageError{"--fz, --alpha-deg, --kappa, --gamma-deg and --vx must be finite and within 1e9"};
+  // Never print null: a result that is not finite is an error, not an answer.
+  auto checked = [&](const MfOutput& f) {
+    for (double v : {f.fx_n, f.fy_n, f.mz_nm})
+      if (!std::isfinite(v)) throw NumericalError(0, "the Magic Formula gave a non-finite force for these inputs");
+    return f;
+  };
 
   if (!a.Has("--sweep")) {
-    const MfOutput f = MfSteadyState(p, in);
+    const MfOutput f = checked(MfSteadyState(p, in));
     nlohmann::json j = {{"fx_n", f.fx_n}, {"fy_n", f.fy_n}, {"mz_nm", f.mz_nm}};
     std::cout << j.dump() << "\n";
     return 0;
@@ -75,7 +84,7 @@ int CmdTyre(const Args& args) {
     const double x = from + (to - from) * static_cast<double>(k) / static_cast<double>(steps - 1);
     if (var == "alpha") in.alpha_rad = x * kDegToRad;
     else in.kappa = x;
-    const MfOutput f = MfSteadyState(p, in);
+    const MfOutput f = checked(MfSteadyState(p, in));
     std::string line;
     for (double v : {x, f.fx_n, f.fy_n, f.mz_nm}) {
       if (!line.empty()) line += ',';

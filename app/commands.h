@@ -16,6 +16,7 @@ int CmdSweep(const Args& args);
 int CmdRender(const Args& args);
 int CmdFigure(const Args& args);
 int CmdImgdiff(const Args& args);
+int CmdNcap(const Args& args);
 int RenderBench(const Args& args);  // lksim bench --render
 
 }  // namespace lksim

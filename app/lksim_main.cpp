@@ -20,6 +20,7 @@ commands:
   tyre    evaluate a Magic Formula .tir file at one point or along a sweep
   bench   measure the real-time factor of the shipped scenarios
   sweep   run a scenario over a grid of --set values, in parallel
+  ncap    the Euro NCAP lane support grid (LKA, ELK road edge): JSON and a result sheet
   render  offscreen frames: a PNG at a time, an MP4, or a PNG sequence
   figure  a paper-style figure of a run (PNG)
   imgdiff compare two PNG images (visual regression checks)
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
     if (cmd == "render") return lksim::CmdRender(args);
     if (cmd == "figure") return lksim::CmdFigure(args);
     if (cmd == "imgdiff") return lksim::CmdImgdiff(args);
+    if (cmd == "ncap") return lksim::CmdNcap(args);
     std::cerr << "lksim: error: unknown command '" << cmd << "' (see lksim --help)\n";
     return 2;
   } catch (const lksim::InputError& e) {

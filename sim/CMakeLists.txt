@@ -18,6 +18,7 @@ add_library(lksim_sim STATIC
   lks/tlc.cpp
   lks/preview.cpp
   run/runner.cpp
+  run/ncap.cpp
   run/summary.cpp
   run/columns.cpp
   io/input_error.cpp

@@ -13,7 +13,11 @@ add_executable(lksim_tests
   test_gui_logic.cpp
   test_properties.cpp
   test_faults.cpp
-  test_soak.cpp)
+  test_soak.cpp
+  test_control_blocks.cpp
+  test_envelope.cpp
+  envelope.cpp)
+target_include_directories(lksim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lksim_tests PRIVATE lksim_app_common lksim_render lksim_gui_logic PkgConfig::OSMESA GTest::gtest GTest::gtest_main)
 target_compile_definitions(lksim_tests PRIVATE
   LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -182,13 +182,16 @@ TEST(BadInput, TruncatedAndMalformedTir) {
   ExpectBadInput(dir + "/s.json", "trunc.tir: PCY1");
 }
 
-TEST(BadInput, NumericalBlowUpStopsWithDiagnostic) {
+// Values that would make the plant stiff beyond any integrator (a yaw
+// inertia of 1 g m^2) are not a vehicle: the loader rejects them, naming the
+// key, and writes nothing.
+TEST(BadInput, UnphysicalVehicleIsRejectedNotRun) {
   const std::string dir = test::TempDir();
   std::string out;
   const int rc = RunCommand(Lksim() + " run iso7401_step_steer --set vehicle.params.yaw_inertia_kgm2=0.001 --csv " +
                                 dir + "/a.csv --summary " + dir + "/a.json", &out);
-  EXPECT_EQ(rc, 3) << out;
-  EXPECT_NE(out.find("non-finite at t = "), std::string::npos) << out;
+  EXPECT_EQ(rc, 2) << out;
+  EXPECT_NE(out.find("yaw_inertia_kgm2: gives a dynamic index"), std::string::npos) << out;
   EXPECT_TRUE(fs::is_empty(dir));
 }
 

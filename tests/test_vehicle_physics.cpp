@@ -144,16 +144,24 @@ TEST(VehiclePhysics, DefaultStepConvergesToFinerStep) {
   }
 }
 
+// The loader rejects what would blow up (BadInput.UnphysicalVehicle...), so
+// the runner's own guard is checked with parameters set past it: a yaw
+// inertia of 1 g m^2 makes the yaw dynamics violently unstable at any dt.
 TEST(VehiclePhysics, NonFiniteStateStopsTheRunWithItsName) {
-  // A near-zero yaw inertia makes the yaw dynamics violently unstable at dt.
-  const Scenario sc = LoadScenario("iso7401_step_steer", {"vehicle.params.yaw_inertia_kgm2=0.001"});
+  const Scenario sc = LoadScenario("iso7401_step_steer");
+  Params p = sc.params;
+  p.vehicle.yaw_inertia_kgm2 = 0.001;
+  Runner runner(p, sc.Start(p), sc.OutputEverySteps());
   try {
-    RunScenario(sc, nullptr);
+    for (int k = 0; k < 100000; ++k) runner.Step();
     FAIL() << "expected NumericalError";
   } catch (const NumericalError& e) {
     EXPECT_GT(e.time_s, 0);
     EXPECT_FALSE(e.variable.empty());
     EXPECT_NE(std::string(e.what()).find(e.variable), std::string::npos);
+    // The runner keeps the last finite state, one step before the failure.
+    EXPECT_TRUE(FirstNonFinite(runner.state()).empty());
+    EXPECT_NEAR(runner.state().time_s, e.time_s - p.dt_s, 1e-9);
   }
 }
 

@@ -32,27 +32,32 @@ void UpdateSpeedControl(const SpeedControlParams& c, const VehicleParams& v, con
   const double limit = v.max_drive_torque_nm;
   const double axle = UpdateClampedPi({c.kp_nm_per_mps, c.ki_nm_per_m}, err, dt_s, -limit, limit,
                                       st.speed_error_integral_m);
+  const TractionControlParams& tc = c.traction;
   for (int i : {kFL, kFR}) {
     const double command = axle / 2;
-    st.wheel_slip[i] = MeasuredWheelSlip(v, c.traction, s, delta, i);
-    if (!c.traction.enabled) {
-      st.drive_torque_nm[i] = command;
-      continue;
+    st.wheel_slip[i] = MeasuredWheelSlip(v, tc, s, delta, i);
+    double applied = command;
+    if (tc.enabled && st.primed && command != 0) {
+      // The torque the road took over the last period is what was applied
+      // less what went into spinning the wheel up: T - J dw/dt. Where the
+      // wheel slips beyond the target the torque is held to that, less what
+      // brings the slip back in slip_time_constant_s:
+      //   T_allowed = T_road - (J v / Re) (slip - target) / tau,
+      // from J dw/dt = T - T_road with slip ~ Re w / v. Below the target the
+      // same rule hands the torque back, as fast.
+      const double sign = command > 0 ? 1.0 : -1.0;
+      const double re = MfEffectiveRollingRadius(v.tyre_front, StaticWheelLoads(v)[i]);
+      const double vref = std::max(std::fabs(s.vx_mps), tc.reference_speed_floor_mps);
+      const double inertia = v.wheel_inertia_front_kgm2;
+      const double road = st.drive_torque_nm[i] - inertia * (s.wheel_speed_radps[i] - st.last_wheel_speed_radps[i]) / dt_s;
+      const double allowed =
+          sign * road - inertia * vref / re * (sign * st.wheel_slip[i] - tc.target_slip) / tc.slip_time_constant_s;
+      applied = sign * std::clamp(allowed, 0.0, std::fabs(command));
     }
-    // Near the force peak the tyre's force stops growing, and the slip is an
-    // integrator of the torque: d(slip)/dt = Re / (J v) * dT. A PI on the
-    // slip excess with crossover w_c has kp = w_c J v / Re (and its zero at
-    // w_c / 4) whatever the speed. The PI's output is the torque taken off,
-    // between 0 and the whole command.
-    const TractionControlParams& tc = c.traction;
-    const double vref = std::max(std::fabs(s.vx_mps), tc.reference_speed_floor_mps);
-    const double re = MfEffectiveRollingRadius(v.tyre_front, StaticWheelLoads(v)[i]);
-    const double kp = tc.bandwidth_radps * v.wheel_inertia_front_kgm2 * vref / re;
-    const PiGains gains{kp, kp * tc.bandwidth_radps / 4};
-    const double excess = (command < 0 ? -st.wheel_slip[i] : st.wheel_slip[i]) - tc.target_slip;
-    const double cut = UpdateClampedPi(gains, excess, dt_s, 0.0, std::fabs(command), st.slip_integral_s[i]);
-    st.drive_torque_nm[i] = command - std::copysign(cut, command);
+    st.last_wheel_speed_radps[i] = s.wheel_speed_radps[i];
+    st.drive_torque_nm[i] = applied;
   }
+  st.primed = true;
 }
 
 }  // namespace lksim

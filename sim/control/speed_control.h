@@ -16,9 +16,9 @@ namespace lksim {
 // Traction control (docs/model.md, "Speed controller and traction control").
 struct TractionControlParams {
   bool enabled = true;
-  double target_slip = 0.10;           // |wheel slip| the torque is cut back to (below this tyre's Fx peak at 0.15)
+  double target_slip = 0.10;           // |wheel slip| the torque is held to (below this tyre's Fx peak at 0.15)
   double reference_speed_floor_mps = 2.0;  // slip = (Re w - v) / max(|v|, this): defined from standstill
-  double bandwidth_radps = 10.0;       // of the slip loop, a tenth of the 100 Hz controller rate
+  double slip_time_constant_s = 0.1;   // a slip above the target returns to it in about this time
 };
 
 struct SpeedControlParams {
@@ -34,7 +34,8 @@ struct SpeedControlParams {
 
 struct SpeedControlState {
   double speed_error_integral_m = 0;          // of the speed PI
-  std::array<double, 2> slip_integral_s{};    // traction control, FL and FR (slip x s)
+  bool primed = false;                        // traction control has a previous tick
+  std::array<double, 2> last_wheel_speed_radps{};  // FL, FR at the previous tick
   std::array<double, 2> drive_torque_nm{};    // applied to FL and FR, held
   std::array<double, 2> wheel_slip{};         // the slip the traction control saw
 };

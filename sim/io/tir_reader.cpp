@@ -2,13 +2,16 @@
 
 #include <cctype>
 #include <cmath>
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "io/input_error.h"
 #include "io/text_source.h"
+#include "tyre/magic_formula.h"
 
 namespace lksim {
 namespace {
@@ -64,12 +67,44 @@ bool ParseNumber(const std::string& v, double* out) {
   return std::isfinite(d);
 }
 
+// Where a set of coefficients gives a non-finite force, moment or
+// relaxation length: the first point of a probe grid over the file's own
+// ranges (loads, slips, slip angles, both directions of travel), or "".
+std::string FirstNonFinitePoint(const MfParams& p) {
+  const double fz_hi = std::min(p.FZMAX, 3 * p.FNOMIN), fz_lo = std::max(p.FZMIN, 1e-3);
+  for (double fz : {fz_lo, 0.25 * p.FNOMIN, p.FNOMIN, fz_hi}) {
+    fz = std::clamp(fz, fz_lo, std::max(fz_lo, p.FZMAX));
+    const MfRelaxation relax = MfRelaxationLengths(p, fz);
+    const double re = MfEffectiveRollingRadius(p, fz);
+    if (!std::isfinite(relax.sigma_kappa_m) || !std::isfinite(relax.sigma_alpha_m) || !std::isfinite(re) ||
+        !std::isfinite(MfLoadedRadius(p, fz)))
+      return "Fz = " + std::to_string(fz) + " N (relaxation length or rolling radius)";
+    for (double kappa : {p.KPUMIN, -0.1, 0.0, 0.1, p.KPUMAX})
+      for (double alpha : {p.ALPMIN, -0.1, 0.0, 0.1, p.ALPMAX})
+        for (double vx : {-10.0, 0.5, 30.0}) {
+          MfInput in;
+          in.fz_n = fz;
+          in.kappa = kappa;
+          in.alpha_rad = alpha;
+          in.vx_mps = vx;
+          const MfOutput f = MfSteadyState(p, in);
+          for (double v : {f.fx_n, f.fy_n, f.mz_nm, f.my_nm, f.slip_stiffness_n, f.cornering_stiffness_nprad,
+                           f.dfx_dkappa_n})
+            if (!std::isfinite(v))
+              return "Fz = " + std::to_string(fz) + " N, kappa = " + std::to_string(kappa) +
+                     ", alpha = " + std::to_string(alpha) + " rad, vx = " + std::to_string(vx) + " m/s";
+        }
+  }
+  return "";
+}
+
 }  // namespace
 
 MfParams ParseTir(const std::string& text, const std::string& file) {
   MfParams p;
   p.source_name = file;
   std::set<std::string> seen;
+  std::map<std::string, int> line_of;
   std::string section;
   std::istringstream in(text);
   std::string raw;
@@ -120,6 +155,7 @@ MfParams ParseTir(const std::string& text, const std::string& file) {
       throw InputError(file, line_no, key, "expected a finite number, got '" + value + "'");
     p.*(it->second) = d;
     seen.insert(key);
+    line_of[key] = line_no;
   }
   if (!any_section) throw InputError(file, 0, "", "not a .tir property file (no [SECTION] headers)");
   for (const char* k : kRequired) {
@@ -128,11 +164,12 @@ MfParams ParseTir(const std::string& text, const std::string& file) {
   auto require = [&](bool ok, const char* key, const char* why) {
     if (!ok) throw InputError(file, 0, key, why);
   };
-  require(p.FNOMIN > 0, "FNOMIN", "must be > 0 N");
-  require(p.UNLOADED_RADIUS > 0, "UNLOADED_RADIUS", "must be > 0 m");
-  require(p.LFZO > 0, "LFZO", "must be > 0");
-  require(p.LONGVL > 0, "LONGVL", "must be > 0 m/s");
-  require(p.VERTICAL_STIFFNESS >= 0, "VERTICAL_STIFFNESS", "must be >= 0 N/m");
+  // Dimensions a tyre can have (a truck tyre's nominal load is 50 kN).
+  require(p.FNOMIN > 0 && p.FNOMIN <= 1e6, "FNOMIN", "must be in (0, 1e6] N");
+  require(p.UNLOADED_RADIUS > 0 && p.UNLOADED_RADIUS <= 5, "UNLOADED_RADIUS", "must be in (0, 5] m");
+  require(p.LFZO > 0 && p.LFZO <= 100, "LFZO", "must be in (0, 100]");
+  require(p.LONGVL > 0 && p.LONGVL <= 1000, "LONGVL", "must be in (0, 1000] m/s");
+  require(p.VERTICAL_STIFFNESS >= 0 && p.VERTICAL_STIFFNESS <= 1e9, "VERTICAL_STIFFNESS", "must be in [0, 1e9] N/m");
   require(p.FZMIN < p.FZMAX, "FZMIN", "must be below FZMAX");
   require(p.KPUMIN < p.KPUMAX, "KPUMIN", "must be below KPUMAX");
   require(p.ALPMIN < p.ALPMAX, "ALPMIN", "must be below ALPMAX");
@@ -140,6 +177,28 @@ MfParams ParseTir(const std::string& text, const std::string& file) {
   require(p.PCX1 > 0, "PCX1", "shape factor must be > 0");
   require(p.PCY1 > 0, "PCY1", "shape factor must be > 0");
   require(p.PKY2 != 0, "PKY2", "must not be 0 (divides the load)");
+  // Finite coefficients can still overflow the formulas (LMUY = 1e308). Then
+  // the key whose default value makes the forces finite again is named,
+  // trying the most extreme magnitudes first (several keys may each cure it).
+  if (const std::string where = FirstNonFinitePoint(p); !where.empty()) {
+    static const MfParams defaults;
+    std::vector<std::string> keys(seen.begin(), seen.end());
+    auto extremity = [&](const std::string& k) {
+      const double v = std::fabs(p.*(FieldTable().at(k)));
+      return v == 0 ? 0.0 : std::fabs(std::log10(v));
+    };
+    std::stable_sort(keys.begin(), keys.end(),
+                     [&](const std::string& x, const std::string& y) { return extremity(x) > extremity(y); });
+    for (const std::string& key : keys) {
+      const Field f = FieldTable().at(key);
+      MfParams trial = p;
+      trial.*f = defaults.*f;
+      if (FirstNonFinitePoint(trial).empty())
+        throw InputError(file, line_of[key], key,
+                         "value makes the Magic Formula non-finite (at " + where + ")");
+    }
+    throw InputError(file, 0, "", "the coefficients make the Magic Formula non-finite (at " + where + ")");
+  }
   return p;
 }
 

@@ -21,14 +21,20 @@ VehicleParams LoadVehicle(const std::string& path, const Json& patch) {
   v.track_front_m = r.Number("track_front_m", Range{0, 5, true, false});
   v.track_rear_m = r.Number("track_rear_m", Range{0, 5, true, false});
   v.cg_height_m = r.Number("cg_height_m", Range{0, 5, false, false});
-  v.wheel_inertia_front_kgm2 = r.Number("wheel_inertia_front_kgm2", pos);
-  v.wheel_inertia_rear_kgm2 = r.Number("wheel_inertia_rear_kgm2", pos);
+  v.wheel_inertia_front_kgm2 = r.Number("wheel_inertia_front_kgm2", Range::Closed(0.05, 50));
+  v.wheel_inertia_rear_kgm2 = r.Number("wheel_inertia_rear_kgm2", Range::Closed(0.05, 50));
+  // The yaw inertia a car of this mass and axle layout can have: the dynamic
+  // index Jz / (m a b) of road vehicles is 0.8-1.2; 0.3-3 is generous.
+  const double dynamic_index = v.yaw_inertia_kgm2 / (v.mass_kg * v.cg_to_front_axle_m * v.cg_to_rear_axle_m);
+  if (dynamic_index < 0.3 || dynamic_index > 3)
+    r.Fail("yaw_inertia_kgm2", "gives a dynamic index Jz / (m a b) of " + std::to_string(dynamic_index) +
+                                   ", outside 0.3-3 (road vehicles: 0.8-1.2)");
   v.steering_ratio = r.Number("steering_ratio", Range{1, 50, false, false});
   constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
   v.steering_lock_rad = r.Number("steering_lock_deg", Range{0, 1440, true, false}) * kDegToRad;
   if (v.steering_lock_rad / v.steering_ratio > 60 * kDegToRad)
     r.Fail("steering_lock_deg", "gives a road-wheel angle beyond 60 deg at this steering_ratio");
-  v.max_drive_torque_nm = r.Number("max_drive_torque_nm", pos);
+  v.max_drive_torque_nm = r.Number("max_drive_torque_nm", Range{0, 1e5, true, false});
   v.tyre_front_file = ResolveRelative(f.src, r.String("tyre_front"));
   v.tyre_rear_file = ResolveRelative(f.src, r.String("tyre_rear"));
   r.Finish();

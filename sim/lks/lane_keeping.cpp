@@ -18,6 +18,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kPhaseMarginRad = 45.0 * kPi / 180.0;
 constexpr double kLockShare = 0.97;
 constexpr double kMinSpeedMps = 1.0;  // below: curvature limits are taken at this speed
+constexpr double kIntegralReachM = 0.5;  // the lateral integral runs within this of the lane
 
 // Damping at the column seen by the motor, N m s/rad: mechanical (both
 // columns) plus the back EMF's electrical damping (Gm Ka)(Gm KE) / R.
@@ -178,10 +179,11 @@ void IntegrateLateralError(const LksParams& p, const VehicleParams& v, const Eps
                            double dt, LaneKeepingState& lk) {
   // An integral on the offset with its zero a tenth of the crossover below
   // it (5.7 deg of phase): a_i = -w_i (2/T^2) integral(e). It is there for
-  // the steady state, so it only runs with the car in its lane and not in
-  // the kill (a long way back from outside would wind it up), and it stops
-  // at its clamp, half the correction's limit, by the one anti-windup rule.
-  if (lk.kill_side != 0 || view.left_margin_m < 0 || view.right_margin_m < 0) return;
+  // the steady state, so it only runs near the lane (no wheel more than
+  // kIntegralReachM past a boundary: a long way back from outside would wind
+  // it up) and not in the kill, and it stops at its clamp, half the
+  // correction's limit, by the one anti-windup rule.
+  if (lk.kill_side != 0 || view.left_margin_m < -kIntegralReachM || view.right_margin_m < -kIntegralReachM) return;
   const double t = PreviewTime(p, v, e, view.speed_mps);
   const double limit = p.max_lateral_accel_mps2 / 2;
   UpdateClampedPi({0, LateralCrossover(t) / 10}, -(2 / (t * t)) * view.lateral_offset_m, dt, -limit, limit,

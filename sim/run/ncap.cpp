@@ -1,0 +1,141 @@
+#include "run/ncap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "io/scenario_loader.h"
+#include "lks/lane_keeping.h"
+#include "run/runner.h"
+#include "sensing.h"
+
+namespace lksim {
+namespace {
+
+constexpr double kLaneWidthM = 3.5;          // protocol: 3.5-3.7 m between the lines' inner edges
+constexpr double kRoadEdgeBeyondLineM = 0.25;  // protocol: 0.20-0.30 m
+constexpr double kStraightS = 2.0;           // protocol: 2 s parallel to the line before the arc
+constexpr double kAfterPeakS = 2.0;          // protocol: the test ends 2 s after the peak lateral position
+constexpr double kMaxTestS = 30.0;           // a test that never peaks ends here (and fails)
+// The steering robot, which drives the path through the EPS's driver-torque
+// input as a steering machine does: a PID from steering-wheel angle to
+// torque (the integral holds the angle against the aligning torque, the
+// damping keeps it out of the assist's dead band), whose target is the
+// path's steady-state steering plus an integral of the yaw-rate error (so
+// the car's yaw rate is the path's v / R, whatever the model misses).
+constexpr double kRobotKpNmPerRad = 20.0;
+constexpr double kRobotKiNmPerRadS = 60.0;
+constexpr double kRobotKdNmsPerRad = 2.0;
+constexpr double kRobotYawGainPerS = 2.0;  // rad of steering-wheel angle per rad of yaw error, per s
+
+struct Robot {
+  double angle_integral = 0, yaw_correction = 0;
+  double Torque(const Params& p, const State& s, double path_curvature, double dt) {
+    const double v = std::hypot(s.vehicle.vx_mps, s.vehicle.vy_mps);
+    yaw_correction += kRobotYawGainPerS * (v * path_curvature - s.vehicle.yaw_rate_radps) * dt;
+    const double target = SteeringForCurvature(p.vehicle, LateralModelOf(p.vehicle), v, path_curvature) + yaw_correction;
+    const double error = target - s.eps.steering_wheel_angle_rad;
+    angle_integral += error * dt;
+    return kRobotKpNmPerRad * error + kRobotKiNmPerRadS * angle_integral - kRobotKdNmsPerRad * s.eps.steering_wheel_rate_radps;
+  }
+};
+
+}  // namespace
+
+std::vector<NcapTest> NcapGrid() {
+  std::vector<NcapTest> grid;
+  for (const char* line : {"lka_solid", "lka_dashed"})
+    for (const char* side : {"left", "right"})
+      for (double v : {0.2, 0.3, 0.4, 0.5}) grid.push_back({line, 72, v, side});
+  for (double speed = 50; speed <= 100 + 1e-9; speed += 10)
+    for (int k = 2; k <= 7; ++k) grid.push_back({"elk_road_edge", speed, k / 10.0, "right"});
+  return grid;
+}
+
+double NcapArcRadius(double speed_kmh) {
+  if (speed_kmh < 70) return 600;
+  if (speed_kmh <= 100) return 1200;
+  return 2400;
+}
+
+Scenario NcapScenario(const NcapTest& t, const std::string& base, const std::vector<std::string>& extra) {
+  const double v = t.speed_kmh / 3.6;
+  std::vector<std::string> sets = {
+      "vehicle.speed_kmh=" + std::to_string(t.speed_kmh),
+      "vehicle.initial_offset_m=0", "vehicle.initial_heading_deg=0",
+      "road.lane_width_m=" + std::to_string(kLaneWidthM),
+      "road.segments=[{\"type\":\"straight\",\"length_m\":" + std::to_string(v * (kMaxTestS + 5) + 100) + "}]",
+      "driver.torque_nm=[[0,0]]",
+      "duration_s=" + std::to_string(kMaxTestS)};
+  const bool left = t.side == "left";
+  std::string tested = t.test == "lka_dashed" ? "dashed" : t.test == "elk_road_edge" ? "road_edge" : "solid";
+  sets.push_back(std::string(left ? "road.left_edge=" : "road.right_edge=") + tested);
+  sets.push_back(std::string(left ? "road.right_edge=" : "road.left_edge=") + "solid");
+  sets.push_back("road.road_edge_offset_m=" + std::to_string(kRoadEdgeBeyondLineM));
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  Scenario sc = LoadScenario(base, sets);
+  sc.name = t.test + "_" + t.side + "_" + std::to_string(static_cast<int>(t.speed_kmh)) + "kmh";
+  return sc;
+}
+
+NcapResult RunNcapTest(const NcapTest& t, const std::string& base, const std::vector<std::string>& sets) {
+  NcapResult r;
+  r.spec = t;
+  r.pass_limit_m = t.test == "elk_road_edge" ? -0.1 : -0.3;
+  const Scenario sc = NcapScenario(t, base, sets);
+  Runner runner(sc);
+  // The path up to the release is the robot's, not the system's: lane
+  // keeping is switched on when the robot lets go, and from that instant it
+  // sees the hands off (the robot's torque was never a driver's). The
+  // scenario's own lks.enabled decides whether it is switched on at all.
+  const bool lks_enabled = runner.params().lks.enabled;
+  runner.params().lks.enabled = false;
+  const Params& p = runner.params();
+  const double side = t.side == "left" ? 1.0 : -1.0;
+  // The robot's path: 2 s straight, then the arc toward the tested side until
+  // the lateral velocity is reached; then it lets go (hands off).
+  const double arc_curvature = side / NcapArcRadius(t.speed_kmh);
+  Robot driver;
+  bool robot = true;
+  double dtle = 1e300, peak_s = -1, peak_offset = -1e300;
+  while (runner.state().time_s < kMaxTestS) {
+    const State& s = runner.state();
+    const RoadView view = SenseRoad(p.road, p.vehicle, s.vehicle, s.station_m);
+    Inputs in;
+    in.override_driver_torque = true;
+    if (robot) {
+      if (s.time_s >= kStraightS && side * view.lateral_speed_mps >= t.lateral_velocity_mps) {
+        robot = false;
+        r.drift_start_s = s.time_s;
+        r.drift_lateral_velocity_mps = side * view.lateral_speed_mps;
+        runner.params().lks.enabled = lks_enabled;
+        State released = s;
+        released.detector = DetectorState{};
+        released.driver_estimate = DriverTorqueEstimate{};
+        runner.Restore(released);
+      } else {
+        in.driver_torque_nm = driver.Torque(p, s, s.time_s < kStraightS ? 0.0 : arc_curvature, p.dt_s);
+      }
+    }
+    runner.Step(in);
+    if (robot) continue;
+    // DTLE on the tested side: the front tyres' outer edges against the
+    // lane boundary there (the line's inner edge, or the road edge).
+    const State& now = runner.state();
+    const RoadView after = SenseRoad(p.road, p.vehicle, now.vehicle, now.station_m);
+    const double edge = side > 0 ? std::max(after.edge_offset_m[kFL], after.edge_offset_m[kFR])
+                                 : std::min(after.edge_offset_m[kFL], after.edge_offset_m[kFR]);
+    const double bound = side > 0 ? after.bounds.left_m : after.bounds.right_m;
+    dtle = std::min(dtle, side * (bound - edge));
+    if (side * after.cg.lateral_offset_m > peak_offset) {
+      peak_offset = side * after.cg.lateral_offset_m;
+      peak_s = now.time_s;
+    }
+    if (peak_s > 0 && now.time_s > peak_s + kAfterPeakS) break;
+  }
+  r.dtle_m = dtle;
+  r.pass = !robot && dtle >= r.pass_limit_m;
+  return r;
+}
+
+}  // namespace lksim
