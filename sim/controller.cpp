@@ -33,7 +33,7 @@ void DetectAndPredict(const Params& p, double dt, State& s, TickInputs& in) {
   s.ldw_warning = s.tlc_s < p.lks.tlc_threshold_s;
   const RoadView& r = in.road;
   LaneView& l = in.lane;
-  l.speed_mps = std::hypot(s.vehicle.vx_mps, s.vehicle.vy_mps);
+  l = MakeLaneView(p.lks, p.vehicle, p.eps, std::hypot(s.vehicle.vx_mps, s.vehicle.vy_mps));
   l.lateral_offset_m = r.cg.lateral_offset_m;
   l.lateral_speed_mps = r.lateral_speed_mps;
   l.road_curvature_1pm = r.cg.curvature_1pm;
@@ -43,7 +43,7 @@ void DetectAndPredict(const Params& p, double dt, State& s, TickInputs& in) {
   l.left_margin_m = r.bounds.left_m - std::max(r.edge_offset_m[kFL], r.edge_offset_m[kRL]);
   l.right_margin_m = std::min(r.edge_offset_m[kFR], r.edge_offset_m[kRR]) - r.bounds.right_m;
   l.tlc_s = s.tlc_s;
-  in.command_angle_rad = LaneKeepingCommand(p.lks, p.vehicle, p.eps, p.road, s.vehicle, s.station_m, l, s.lane_keeping);
+  in.command_angle_rad = LaneKeepingCommand(p.lks, p.vehicle, p.road, s.vehicle, s.station_m, l, s.lane_keeping);
 }
 
 Mode Decide(const Params& p, const TickInputs& in, const State& s) {
@@ -52,7 +52,9 @@ Mode Decide(const Params& p, const TickInputs& in, const State& s) {
   r.heading_error_rad = in.road.heading_error_rad;
   r.lateral_speed_mps = in.road.lateral_speed_mps;
   r.target_angle_rad = in.command_angle_rad;
-  r.tlc_wheels_straight_s = LaneCrossingTime(p.vehicle, s.vehicle, in.road, p.lks.tlc_horizon_s, true);
+  // Only a release needs it (DecideMode reads it in lane_keep alone).
+  if (s.mode == Mode::kLaneKeep)
+    r.tlc_wheels_straight_s = LaneCrossingTime(p.vehicle, s.vehicle, in.road, p.lks.tlc_horizon_s, true);
   return DecideMode(p.lks, s.mode, s.detector.operating, s.tlc_s, r);
 }
 
@@ -106,10 +108,10 @@ void Control(const Params& p, const TickInputs& in, Mode decided, double dt, Sta
       u = lk.release_from_v * lk.release_left_s / p.lks.release_ramp_s;
     }
   } else if (next == Mode::kLaneKeep) {
-    UpdateDepartureKill(p.lks, p.vehicle, p.eps, in.lane, dt, lk);
-    IntegrateLateralError(p.lks, p.vehicle, p.eps, in.lane, dt, lk);
+    UpdateDepartureKill(p.lks, in.lane, dt, lk);
+    IntegrateLateralError(p.lks, in.lane, dt, lk);
     const double command =
-        LaneKeepingCommand(p.lks, p.vehicle, p.eps, p.road, s.vehicle, s.station_m, in.lane, lk);
+        LaneKeepingCommand(p.lks, p.vehicle, p.road, s.vehicle, s.station_m, in.lane, lk);
     u = LaneKeepingVoltage(p.lks, p.eps, lk, command, s.eps.lower_column_angle_rad, dt);
   }
   s.mode = next;

@@ -30,6 +30,7 @@ void UnpackPlant(const PlantVec& y, State& s) {
 PlantVec CoupledDerivative(const Params& p, const State& s, double driver_torque,
                            VehicleStiffJacobian* jac = nullptr) {
   VehicleOutputs f;
+  f.rear_aligning_moments = false;  // the road torque needs the front tyres' alone
   const double delta = s.eps.lower_column_angle_rad / p.vehicle.steering_ratio;
   PlantVec d;
   d.head<kVehicleSize>() = VehicleDerivative(p.vehicle, s.vehicle, VehicleInputsFor(p, s, delta), &f, jac);

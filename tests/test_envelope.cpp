@@ -186,7 +186,9 @@ TEST(Plant, SpinAndWheelLiftStayFiniteWithBoundedEnergy) {
     if (!sc.params.speed.enabled) {
       EXPECT_LT(e_max, e0 * 1.001) << c.scenario << " " << c.sets.front();
     }
-    if (c.sets.size() > 1 && c.sets[1] == "vehicle.params.cg_height_m=0.8") EXPECT_EQ(min_load, 0.0);  // lifted
+    if (c.sets.size() > 1 && c.sets[1] == "vehicle.params.cg_height_m=0.8") {
+      EXPECT_EQ(min_load, 0.0);  // a wheel lifted
+    }
   }
 }
 

@@ -6,6 +6,22 @@
 #include "vehicle/vehicle_model.h"
 
 namespace lksim {
+namespace {
+
+// The rolling radius a traction control is calibrated with: at the static load.
+double StaticRollingRadius(const VehicleParams& v, int wheel) {
+  return MfEffectiveRollingRadius(wheel < 2 ? v.tyre_front : v.tyre_rear, StaticWheelLoads(v)[wheel]);
+}
+
+// MeasuredWheelSlip for a rolling radius already known.
+double WheelSlip(const TractionControlParams& tc, const VehicleState& s, double delta, int wheel, double re,
+                 const VehicleParams& v) {
+  double vx = 0, vy = 0;
+  WheelCentreVelocity(v, s, delta, wheel, &vx, &vy);
+  return (re * s.wheel_speed_radps[wheel] - vx) / std::max(std::fabs(vx), tc.reference_speed_floor_mps);
+}
+
+}  // namespace
 
 SpeedControlParams DefaultSpeedControl(const VehicleParams& v, double target_speed_mps) {
   SpeedControlParams c;
@@ -19,11 +35,7 @@ SpeedControlParams DefaultSpeedControl(const VehicleParams& v, double target_spe
 
 double MeasuredWheelSlip(const VehicleParams& v, const TractionControlParams& tc, const VehicleState& s,
                          double delta, int wheel) {
-  const MfParams& tyre = wheel < 2 ? v.tyre_front : v.tyre_rear;
-  const double re = MfEffectiveRollingRadius(tyre, StaticWheelLoads(v)[wheel]);
-  double vx = 0, vy = 0;
-  WheelCentreVelocity(v, s, delta, wheel, &vx, &vy);
-  return (re * s.wheel_speed_radps[wheel] - vx) / std::max(std::fabs(vx), tc.reference_speed_floor_mps);
+  return WheelSlip(tc, s, delta, wheel, StaticRollingRadius(v, wheel), v);
 }
 
 void UpdateSpeedControl(const SpeedControlParams& c, const VehicleParams& v, const VehicleState& s, double delta,
@@ -33,9 +45,10 @@ void UpdateSpeedControl(const SpeedControlParams& c, const VehicleParams& v, con
   const double axle = UpdateClampedPi({c.kp_nm_per_mps, c.ki_nm_per_m}, err, dt_s, -limit, limit,
                                       st.speed_error_integral_m);
   const TractionControlParams& tc = c.traction;
+  const double re = StaticRollingRadius(v, kFL);  // the front tyres are one type, equally loaded at rest
   for (int i : {kFL, kFR}) {
     const double command = axle / 2;
-    st.wheel_slip[i] = MeasuredWheelSlip(v, tc, s, delta, i);
+    st.wheel_slip[i] = WheelSlip(tc, s, delta, i, re, v);
     double applied = command;
     if (tc.enabled && st.primed && command != 0) {
       // The torque the road took over the last period is what was applied
@@ -46,7 +59,6 @@ void UpdateSpeedControl(const SpeedControlParams& c, const VehicleParams& v, con
       // from J dw/dt = T - T_road with slip ~ Re w / v. Below the target the
       // same rule hands the torque back, as fast.
       const double sign = command > 0 ? 1.0 : -1.0;
-      const double re = MfEffectiveRollingRadius(v.tyre_front, StaticWheelLoads(v)[i]);
       const double vref = std::max(std::fabs(s.vx_mps), tc.reference_speed_floor_mps);
       const double inertia = v.wheel_inertia_front_kgm2;
       const double road = st.drive_torque_nm[i] - inertia * (s.wheel_speed_radps[i] - st.last_wheel_speed_radps[i]) / dt_s;

@@ -74,20 +74,41 @@ PidGains DeriveAngleLoopGains(const EpsParams& e, double bandwidth) {
   return g;
 }
 
-double LateralLoopLag(const LksParams& p, const VehicleParams& v, const EpsParams& e, double speed) {
+namespace {
+
+double LoopLag(const LksParams& p, const VehicleParams& v, const EpsParams& e, const LateralModel& m, double speed) {
   const double crossover = p.pid.kp * VoltageGain(e) / ColumnDamping(e);  // the angle loop's
   const double actuator_lag = crossover > 0 ? 1 / crossover : 1.0;
-  return std::max(0.02, actuator_lag + VehicleLateralLag(v, LateralModelOf(v), speed));
+  return std::max(0.02, actuator_lag + VehicleLateralLag(v, m, speed));
 }
 
-double PreviewTime(const LksParams& p, const VehicleParams& v, const EpsParams& e, double speed) {
+double PreviewTimeForLag(const LksParams& p, double lag) {
   // Guo's preview is a PD on the lateral error, e'' = -(2/T^2) e - (2/T) e',
   // whose crossover is w_c = x / T with x^4 = 4 x^2 + 4 and whose phase
   // margin is atan(x) = 65.5 deg. A lag tau costs atan(w_c tau); keeping
   // kPhaseMarginRad needs T >= x tau / tan(atan(x) - margin).
   const double x = std::sqrt(2 + 2 * std::sqrt(2.0));
-  const double needed = x * LateralLoopLag(p, v, e, speed) / std::tan(std::atan(x) - kPhaseMarginRad);
+  const double needed = x * lag / std::tan(std::atan(x) - kPhaseMarginRad);
   return std::min(std::max(p.preview_time_s, needed), 10.0);
+}
+
+}  // namespace
+
+double LateralLoopLag(const LksParams& p, const VehicleParams& v, const EpsParams& e, double speed) {
+  return LoopLag(p, v, e, LateralModelOf(v), speed);
+}
+
+double PreviewTime(const LksParams& p, const VehicleParams& v, const EpsParams& e, double speed) {
+  return PreviewTimeForLag(p, LateralLoopLag(p, v, e, speed));
+}
+
+LaneView MakeLaneView(const LksParams& p, const VehicleParams& v, const EpsParams& e, double speed) {
+  LaneView view;
+  view.model = LateralModelOf(v);
+  view.speed_mps = speed;
+  view.loop_lag_s = LoopLag(p, v, e, view.model, speed);
+  view.preview_time_s = PreviewTimeForLag(p, view.loop_lag_s);
+  return view;
 }
 
 namespace {
@@ -113,10 +134,9 @@ double DepartingSide(const LksParams& p, const LaneView& view) {
 // with gain 1 / lag. A plain bang-bang to zero lateral speed would overshoot
 // by the speed the car gains during the loop's lag (the car keeps turning
 // for that long after the wheel straightens) and come back too fast.
-double KillCorrection(const LksParams& p, const VehicleParams& v, const EpsParams& e, const LaneView& view,
-                      double side) {
+double KillCorrection(const LksParams& p, const LaneView& view, double side) {
   const double outward = std::max(0.0, side * view.lateral_speed_mps);
-  return -side * std::min(p.max_lateral_accel_mps2, outward / LateralLoopLag(p, v, e, view.speed_mps));
+  return -side * std::min(p.max_lateral_accel_mps2, outward / view.loop_lag_s);
 }
 
 }  // namespace
@@ -127,8 +147,7 @@ double ReturnSpeedCap(const LksParams& p, const VehicleParams& v, const Road& ro
   return std::sqrt(p.max_lateral_accel_mps2 * room);
 }
 
-void UpdateDepartureKill(const LksParams& p, const VehicleParams& v, const EpsParams& e, const LaneView& view,
-                         double dt, LaneKeepingState& lk) {
+void UpdateDepartureKill(const LksParams& p, const LaneView& view, double dt, LaneKeepingState& lk) {
   const bool holding = lk.kill_side != 0 && lk.kill_side * view.lateral_speed_mps > 0;  // still moving out
   if (!holding) {
     const double side = DepartingSide(p, view);
@@ -142,22 +161,22 @@ void UpdateDepartureKill(const LksParams& p, const VehicleParams& v, const EpsPa
   // of phase against the loop's lag), makes up for it.
   const double limit = p.max_lateral_accel_mps2;
   const double achieved = view.lateral_accel_mps2 - view.speed_mps * view.speed_mps * view.road_curvature_1pm;
-  const double shortfall = KillCorrection(p, v, e, view, lk.kill_side) - achieved;
-  lk.kill_trim_mps2 = std::clamp(lk.kill_trim_mps2 + shortfall * dt / (2 * LateralLoopLag(p, v, e, view.speed_mps)),
+  const double shortfall = KillCorrection(p, view, lk.kill_side) - achieved;
+  lk.kill_trim_mps2 = std::clamp(lk.kill_trim_mps2 + shortfall * dt / (2 * view.loop_lag_s),
                                  -limit, limit);
 }
 
-double LaneKeepingCommand(const LksParams& p, const VehicleParams& v, const EpsParams& e, const Road& road,
-                          const VehicleState& s, double station_m, const LaneView& view, const LaneKeepingState& lk) {
+double LaneKeepingCommand(const LksParams& p, const VehicleParams& v, const Road& road, const VehicleState& s,
+                          double station_m, const LaneView& view, const LaneKeepingState& lk) {
   const double speed = view.speed_mps;
-  const PreviewParams pp{v.steering_ratio, v.wheelbase_m(), PreviewTime(p, v, e, speed), p.min_preview_distance_m};
+  const PreviewParams pp{v.steering_ratio, v.wheelbase_m(), view.preview_time_s, p.min_preview_distance_m};
   // Guo's angle is i L kappa: its curvature; the correction beyond the road's
   // own curvature, plus the integral action, limited in lateral acceleration.
   const double guo_curvature = PreviewSteeringWheelAngle(pp, road, s, station_m) / (v.steering_ratio * v.wheelbase_m());
   const double vv = std::max(speed, kMinSpeedMps);
   const double t = pp.preview_time_s;
   const double limit = p.max_lateral_accel_mps2;
-  double correction = KillCorrection(p, v, e, view, lk.kill_side) + lk.kill_trim_mps2;
+  double correction = KillCorrection(p, view, lk.kill_side) + lk.kill_trim_mps2;
   if (lk.kill_side == 0) {
     const double integral = std::clamp(LateralCrossover(t) / 10 * lk.lateral_error_integral_mps, -limit / 2, limit / 2);
     correction = (guo_curvature - view.road_curvature_1pm) * vv * vv + integral;
@@ -172,11 +191,10 @@ double LaneKeepingCommand(const LksParams& p, const VehicleParams& v, const EpsP
   }
   const double curvature = view.road_curvature_1pm + correction / (vv * vv);
   const double lock = kLockShare * v.steering_lock_rad;
-  return std::clamp(SteeringForCurvature(v, LateralModelOf(v), speed, curvature), -lock, lock);
+  return std::clamp(SteeringForCurvature(v, view.model, speed, curvature), -lock, lock);
 }
 
-void IntegrateLateralError(const LksParams& p, const VehicleParams& v, const EpsParams& e, const LaneView& view,
-                           double dt, LaneKeepingState& lk) {
+void IntegrateLateralError(const LksParams& p, const LaneView& view, double dt, LaneKeepingState& lk) {
   // An integral on the offset with its zero a tenth of the crossover below
   // it (5.7 deg of phase): a_i = -w_i (2/T^2) integral(e). It is there for
   // the steady state, so it only runs near the lane (no wheel more than
@@ -184,7 +202,7 @@ void IntegrateLateralError(const LksParams& p, const VehicleParams& v, const Eps
   // it up) and not in the kill, and it stops at its clamp, half the
   // correction's limit, by the one anti-windup rule.
   if (lk.kill_side != 0 || view.left_margin_m < -kIntegralReachM || view.right_margin_m < -kIntegralReachM) return;
-  const double t = PreviewTime(p, v, e, view.speed_mps);
+  const double t = view.preview_time_s;
   const double limit = p.max_lateral_accel_mps2 / 2;
   UpdateClampedPi({0, LateralCrossover(t) / 10}, -(2 / (t * t)) * view.lateral_offset_m, dt, -limit, limit,
                   lk.lateral_error_integral_mps);

@@ -65,8 +65,12 @@ struct LaneKeepingState {
   double release_from_v = 0;        // the voltage the ramp started from
 };
 
-// What the lateral loop sees of the car on the road.
+// What the lateral loop sees of the car on the road, and its own speed-
+// scheduled numbers, worked out once per controller tick (MakeLaneView).
 struct LaneView {
+  LateralModel model;
+  double preview_time_s = 0;        // PreviewTime at this speed
+  double loop_lag_s = 0;            // LateralLoopLag at this speed
   double speed_mps = 0;
   double lateral_offset_m = 0;      // CG from the lane centre, left +
   double lateral_speed_mps = 0;     // across the lane, left +
@@ -77,6 +81,9 @@ struct LaneView {
   double tlc_s = 0;
 };
 
+// The view's model and schedule for `speed_mps` (the rest is the caller's).
+LaneView MakeLaneView(const LksParams& p, const VehicleParams& v, const EpsParams& e, double speed_mps);
+
 // The fastest the car comes back toward the centre, m/s: the speed from
 // which half the lateral-acceleration limit stops it within the lane's room
 // beside the car, sqrt(a_max * room).
@@ -86,18 +93,16 @@ double ReturnSpeedCap(const LksParams& p, const VehicleParams& v, const Road& ro
 // or so fast toward one that stopping short of it needs more than half the
 // lateral-acceleration limit; held until its motion toward that side has
 // stopped (no chatter at the entry condition's edge).
-void UpdateDepartureKill(const LksParams& p, const VehicleParams& v, const EpsParams& e, const LaneView& view,
-                         double dt_s, LaneKeepingState& lk);
+void UpdateDepartureKill(const LksParams& p, const LaneView& view, double dt_s, LaneKeepingState& lk);
 
 // Items 1 and 3: the column angle lane keeping asks for now, rad. In the kill
 // the correction is the whole max_lateral_accel_mps2 back toward the lane;
 // otherwise the preview's PD plus the integral action, its return speed capped.
-double LaneKeepingCommand(const LksParams& p, const VehicleParams& v, const EpsParams& e, const Road& road,
-                          const VehicleState& s, double station_m, const LaneView& view, const LaneKeepingState& lk);
+double LaneKeepingCommand(const LksParams& p, const VehicleParams& v, const Road& road, const VehicleState& s,
+                          double station_m, const LaneView& view, const LaneKeepingState& lk);
 
 // Advances the lateral integral action by one tick (in lane_keep only).
-void IntegrateLateralError(const LksParams& p, const VehicleParams& v, const EpsParams& e, const LaneView& view,
-                           double dt_s, LaneKeepingState& lk);
+void IntegrateLateralError(const LksParams& p, const LaneView& view, double dt_s, LaneKeepingState& lk);
 
 // Starts lane keeping from the present column angle and rate, continuing the
 // present voltage (bumpless).

@@ -165,10 +165,9 @@ MfOutput MfSteadyState(const MfParams& p, const MfInput& in) {
   const double theta_x = cx * std::atan(phi_x);
   const double fx0 = dx * std::sin(theta_x) + svx;
   // d(fx0)/d(kappa): the chain rule through sin, atan and the E term.
-  const bool kappa_clipped = in.kappa < p.KPUMIN || in.kappa > p.KPUMAX;
-  const double dfx0_dk = kappa_clipped ? 0.0
-                                       : dx * std::cos(theta_x) * cx / (1 + phi_x * phi_x) * bx *
-                                             (1 - ex + ex / (1 + bkx * bkx));
+  double dfx0_dk = 0;
+  if (in.slip_slope && in.kappa >= p.KPUMIN && in.kappa <= p.KPUMAX)
+    dfx0_dk = dx * std::cos(theta_x) * cx / (1 + phi_x * phi_x) * bx * (1 - ex + ex / (1 + bkx * bkx));
 
   // Pure lateral slip, at the actual inclination and at zero (for Mz).
   const LateralPure lat = Lateral(p, l, alpha, gs, lmuy);
@@ -193,34 +192,36 @@ MfOutput MfSteadyState(const MfParams& p, const MfInput& in) {
   const double gyk = Weight(byk, p.RCY1, eyk, shyk, kappa + shyk);
   out.fy_n = gyk * lat.fy0 + svyk;
 
-  // Aligning moment: pneumatic trail and residual moment at equivalent slip angles.
-  const double sht = p.QHZ1 + p.QHZ2 * l.dfz + (p.QHZ3 + p.QHZ4 * l.dfz) * gs;
-  const double at = alpha + sht;
-  const double ar = alpha + lat.shy + lat.svy / SafeDen(lat.kya);
   const double r0 = p.UNLOADED_RADIUS;
-  const double bt = (p.QBZ1 + p.QBZ2 * l.dfz + p.QBZ3 * l.dfz * l.dfz) *
-                    (1 + p.QBZ4 * gs + p.QBZ5 * std::fabs(gs)) * p.LKY / SafeDen(lmuy);
-  const double ct = p.QCZ1;
-  const double dt = fz * (r0 / l.fz0s) * (p.QDZ1 + p.QDZ2 * l.dfz) * (1 - p.PPZ1 * l.dpi) * p.LTR *
-                    sgn_vx * (1 + p.QDZ3 * std::fabs(gs) + p.QDZ4 * gs * gs);
-  const double et = std::min(1.0, (p.QEZ1 + p.QEZ2 * l.dfz + p.QEZ3 * l.dfz * l.dfz) *
-                                      (1 + (p.QEZ4 + p.QEZ5 * gs) * (2 / kPi) * std::atan(bt * ct * at)));
-  const double br = p.QBZ9 * p.LKY / SafeDen(lmuy) + p.QBZ10 * lat.by * lat.cy;
-  const double dr = fz * r0 *
-                    ((p.QDZ6 + p.QDZ7 * l.dfz) * p.LRES +
-                     ((p.QDZ8 + p.QDZ9 * l.dfz) * (1 + p.PPZ2 * l.dpi) +
-                      (p.QDZ10 + p.QDZ11 * l.dfz) * std::fabs(gs)) * gs * p.LKZC) *
-                    lmuy * sgn_vx * std::cos(alpha);
-  const double k_ratio = kxk / SafeDen(lat.kya);
-  const double k2 = k_ratio * k_ratio * kappa * kappa;
-  const double tan_at = std::tan(at), tan_ar = std::tan(ar);
-  const double at_eq = std::atan(std::sqrt(tan_at * tan_at + k2)) * Sgn(at);
-  const double ar_eq = std::atan(std::sqrt(tan_ar * tan_ar + k2)) * Sgn(ar);
-  const double trail = dt * std::cos(Shape(bt, ct, et, at_eq)) * std::cos(alpha);
-  const double mzr = dr * CosAtan(br * ar_eq);
-  const double s = r0 * (p.SSZ1 + p.SSZ2 * (out.fy_n / p.FNOMIN) + (p.SSZ3 + p.SSZ4 * l.dfz) * gs) * p.LS;
-  const double fy_prime = gyk * lat0.fy0;
-  out.mz_nm = -trail * fy_prime + mzr + s * out.fx_n;
+  // Aligning moment: pneumatic trail and residual moment at equivalent slip angles.
+  if (in.aligning_moment) {
+    const double sht = p.QHZ1 + p.QHZ2 * l.dfz + (p.QHZ3 + p.QHZ4 * l.dfz) * gs;
+    const double at = alpha + sht;
+    const double ar = alpha + lat.shy + lat.svy / SafeDen(lat.kya);
+    const double bt = (p.QBZ1 + p.QBZ2 * l.dfz + p.QBZ3 * l.dfz * l.dfz) *
+                      (1 + p.QBZ4 * gs + p.QBZ5 * std::fabs(gs)) * p.LKY / SafeDen(lmuy);
+    const double ct = p.QCZ1;
+    const double dt = fz * (r0 / l.fz0s) * (p.QDZ1 + p.QDZ2 * l.dfz) * (1 - p.PPZ1 * l.dpi) * p.LTR *
+                      sgn_vx * (1 + p.QDZ3 * std::fabs(gs) + p.QDZ4 * gs * gs);
+    const double et = std::min(1.0, (p.QEZ1 + p.QEZ2 * l.dfz + p.QEZ3 * l.dfz * l.dfz) *
+                                        (1 + (p.QEZ4 + p.QEZ5 * gs) * (2 / kPi) * std::atan(bt * ct * at)));
+    const double br = p.QBZ9 * p.LKY / SafeDen(lmuy) + p.QBZ10 * lat.by * lat.cy;
+    const double dr = fz * r0 *
+                      ((p.QDZ6 + p.QDZ7 * l.dfz) * p.LRES +
+                       ((p.QDZ8 + p.QDZ9 * l.dfz) * (1 + p.PPZ2 * l.dpi) +
+                        (p.QDZ10 + p.QDZ11 * l.dfz) * std::fabs(gs)) * gs * p.LKZC) *
+                      lmuy * sgn_vx * std::cos(alpha);
+    const double k_ratio = kxk / SafeDen(lat.kya);
+    const double k2 = k_ratio * k_ratio * kappa * kappa;
+    const double tan_at = std::tan(at), tan_ar = std::tan(ar);
+    const double at_eq = std::atan(std::sqrt(tan_at * tan_at + k2)) * Sgn(at);
+    const double ar_eq = std::atan(std::sqrt(tan_ar * tan_ar + k2)) * Sgn(ar);
+    const double trail = dt * std::cos(Shape(bt, ct, et, at_eq)) * std::cos(alpha);
+    const double mzr = dr * CosAtan(br * ar_eq);
+    const double s = r0 * (p.SSZ1 + p.SSZ2 * (out.fy_n / p.FNOMIN) + (p.SSZ3 + p.SSZ4 * l.dfz) * gs) * p.LS;
+    const double fy_prime = gyk * lat0.fy0;
+    out.mz_nm = -trail * fy_prime + mzr + s * out.fx_n;
+  }
 
   // Rolling resistance moment (MF 6.1 My), opposing forward rolling.
   const double v_ratio = in.vx_mps / p.LONGVL;

@@ -21,6 +21,8 @@ struct MfInput {
   double gamma_rad = 0;   // inclination angle
   double vx_mps = 0;      // wheel-centre forward speed (sign of Mz trail terms, My)
   double friction = 1.0;  // road friction relative to the test surface: scales LMUX, LMUY
+  bool aligning_moment = true;  // false: skip Mz (left 0), for callers that do not use it
+  bool slip_slope = false;      // true: also dFx/dkappa (MfOutput::dfx_dkappa_n)
 };
 
 struct MfOutput {

@@ -121,6 +121,9 @@ VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& 
     in.alpha_rad = std::atan(s.tan_alpha_t[i]);
     in.vx_mps = vxw;
     in.friction = u.friction;
+    // Only the front tyres' Mz acts (on the steering); the rear's is shown.
+    in.aligning_moment = front || (out != nullptr && out->rear_aligning_moments);
+    in.slip_slope = jac != nullptr;
     // A tyre on the other side of the car from the one measured is its mirror
     // image (TYRESIDE): slip angle in and lateral force and moment out flip
     // sign, so ply-steer and conicity offsets cancel across an axle.
@@ -221,6 +224,13 @@ void SolveVehicleStiff(const VehicleStiffJacobian& j, double gh, VehicleState::V
 
 bool Rk4StableFor(const VehicleStiffJacobian& j, double h) {
   for (const WheelSlipJacobian& w : j.wheel) {
+    // The blocks' eigenvalues lie in the left half plane (the Jacobian keeps
+    // only stabilising slopes), where RK4 is stable within |h lambda| < 2.6:
+    // a bound on |lambda| spares the exact check in ordinary driving.
+    const double half_trace = 0.5 * std::fabs(w.dkappa_dkappa + w.domega_domega);
+    const double det = std::fabs(w.dkappa_dkappa * w.domega_domega - w.dkappa_domega * w.domega_dkappa);
+    const double bound = half_trace + std::sqrt(half_trace * half_trace + det);
+    if (h * std::max(bound, std::fabs(w.dalpha_dalpha)) < 2.6) continue;
     std::complex<double> l1, l2;
     Eigenvalues2x2(w.dkappa_dkappa, w.dkappa_domega, w.domega_dkappa, w.domega_domega, &l1, &l2);
     if (Rk4Amplification(h * l1) > 1 || Rk4Amplification(h * l2) > 1) return false;

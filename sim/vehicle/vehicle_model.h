@@ -28,6 +28,9 @@ struct WheelOutputs {
 };
 
 struct VehicleOutputs {
+  // Set false before the call to skip the rear tyres' Mz (reported 0): only
+  // the front ones act, on the steering, so the plant's stages need no more.
+  bool rear_aligning_moments = true;
   std::array<WheelOutputs, 4> wheel;
   double ax_mps2 = 0;  // body-frame acceleration of the CG: sum Fx / m
   double ay_mps2 = 0;  // sum Fy / m (lateral acceleration, left positive)
