@@ -30,7 +30,7 @@ Each test: 2 s straight, an arc (600 m below 70 km/h, 1200 m to 100 km/h,
 reached, then hands off; the test ends 2 s after the peak lateral position.
   --json FILE     one row per test: test, speed_kmh, lateral_velocity_mps,
                   side, dtle_m, pass (and drift_start_s, the robot's release)
-  --png FILE      the pass/fail result sheet (default size 1600x900)
+  --png FILE      the pass/fail result sheet (default size 1600x620)
   --jobs N        tests run N at a time (default: all cores)
   --base SCENARIO the vehicle, EPS and lane keeping settings come from this
                   scenario (default paper_case1_straight); --set overrides it
@@ -61,7 +61,7 @@ int CmdNcap(const Args& args) {
   if (!a.positionals().empty()) throw UsageError{"no positional arguments (the base scenario is --base)"};
   const long jobs = a.Integer("--jobs", std::max(1u, std::thread::hardware_concurrency()));
   if (jobs < 1 || jobs > 256) throw UsageError{"--jobs must be 1..256"};
-  int w = 1600, h = 900;
+  int w = 1600, h = 620;
   if (const auto s = a.Value("--size"))
     if (std::sscanf(s->c_str(), "%dx%d", &w, &h) != 2 || w < 320 || h < 200 || w > 8192 || h > 8192)
       throw UsageError{"--size must be WxH with 320x200..8192x8192 pixels, got '" + *s + "'"};

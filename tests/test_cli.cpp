@@ -182,6 +182,64 @@ TEST(BadInput, TruncatedAndMalformedTir) {
   ExpectBadInput(dir + "/s.json", "trunc.tir: PCY1");
 }
 
+// Finite values that overflow the Magic Formula are rejected at load, naming
+// the key and its line; never a `null` force with exit 0.
+TEST(BadInput, TirValuesThatOverflowTheFormulaAreRejected) {
+  const std::string dir = test::TempDir() + "_in";
+  fs::create_directories(dir);
+  const std::string tir = ReadFile(LKSIM_SOURCE_DIR "/assets/tyres/pacejka2006_205_60R15.tir");
+  struct Case {
+    const char* key;
+    const char* value;
+    const char* wanted;
+  };
+  const Case cases[] = {{"LMUY", "1e308", ": LMUY: value makes the Magic Formula non-finite"},
+                        {"PKY1", "-1e308", ": PKY1: value makes the Magic Formula non-finite"},
+                        {"PKY1", "1e308", ": PKY1: value makes the Magic Formula non-finite"},
+                        {"FNOMIN", "1e308", ": FNOMIN: must be in (0, 1e6] N"}};
+  for (const Case& c : cases) {
+    std::string bad;
+    std::istringstream in(tir);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind(c.key, 0) == 0 && line.find('=') != std::string::npos &&
+          line.substr(0, line.find('=')).find_first_not_of(" ", std::string(c.key).size()) == std::string::npos)
+        line = std::string(c.key) + " = " + c.value;
+      bad += line + "\n";
+    }
+    Write(dir + "/t.tir", bad);
+    std::string out;
+    EXPECT_EQ(RunCommand(Lksim() + " tyre " + dir + "/t.tir --fz 4000 --alpha-deg 3", &out), 2) << c.key << out;
+    EXPECT_NE(out.find(c.wanted), std::string::npos) << c.key << " " << c.value << ": " << out;
+    EXPECT_EQ(out.find("null"), std::string::npos) << out;
+  }
+  std::string out;
+  EXPECT_EQ(RunCommand(Lksim() + " tyre " + LKSIM_SOURCE_DIR "/assets/tyres/pacejka2006_205_60R15.tir --fz 4000 --friction 1e308", &out), 2);
+  EXPECT_NE(out.find("--friction must be in [0, 10]"), std::string::npos) << out;
+}
+
+// `lksim ncap` through the real binary: every row with the contract's keys,
+// 52 of them, all passing, and a sheet that is not blank.
+TEST(Cli, NcapWritesTheGridAndTheSheet) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  ASSERT_EQ(RunCommand(Lksim() + " ncap --json " + dir + "/n.json --png " + dir + "/n.png", &out), 0) << out;
+  EXPECT_NE(out.find("52 of 52 tests pass"), std::string::npos) << out;
+  EXPECT_NE(out.find("lksim: ncap: 100% (52/52 tests)"), std::string::npos) << out;  // the progress line
+  const auto rows = nlohmann::json::parse(ReadFile(dir + "/n.json"));
+  ASSERT_EQ(rows.size(), 52u);
+  int elk = 0;
+  for (const auto& r : rows) {
+    for (const char* k : {"test", "speed_kmh", "lateral_velocity_mps", "side", "dtle_m", "pass"})
+      EXPECT_TRUE(r.contains(k)) << k;
+    EXPECT_TRUE(r["pass"].get<bool>()) << r.dump();
+    elk += r["test"] == "elk_road_edge";
+  }
+  EXPECT_EQ(elk, 36);
+  EXPECT_GT(fs::file_size(dir + "/n.png"), 5000u);
+  EXPECT_EQ(RunCommand(Lksim() + " ncap --png " + dir + "/x.png", &out), 2);  // --json is required
+  EXPECT_EQ(RunCommand(Lksim() + " ncap --json " + dir + "/x.json --set lks.frobnicate=1", &out), 2) << out;
+}
+
 // Values that would make the plant stiff beyond any integrator (a yaw
 // inertia of 1 g m^2) are not a vehicle: the loader rejects them, naming the
 // key, and writes nothing.
