@@ -72,8 +72,9 @@ void DrawHud(const Params& p, const std::vector<Telemetry>& h, int width, int he
                 Series(h, from, [](T t) { return t.target_steering_wheel_angle_rad; }, kRadToDeg, kOrange, "target")},
                {}, bands};
   charts[1] = {"torque", "t [s]", "N m", t0, t1, 0, 0,
-               {Series(h, from, [](T t) { return t.driver_torque_nm; }, 1, kOrange, "driver"),
-                Series(h, from, [](T t) { return t.torsion_bar_torque_nm; }, 1, kBlue, "torsion bar")},
+               {Series(h, from, [](T t) { return t.torsion_bar_torque_nm; }, 1, kBlue, "bar"),
+                Series(h, from, [](T t) { return t.driver_torque_nm; }, 1, kOrange, "driver"),
+                Series(h, from, [](T t) { return t.estimated_driver_torque_nm; }, 1, kGreen, "estimate")},
                {{static_cast<float>(p.lks.torque_threshold_nm), kRed}, {-static_cast<float>(p.lks.torque_threshold_nm), kRed}},
                bands};
   charts[2] = {"motor", "t [s]", "V, A/5", t0, t1, 0, 0,

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "lks/lane_keeping.h"
+
 namespace lksim {
 namespace {
 
@@ -206,8 +208,9 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
   // Preview point: where the car is in T on its present velocity.
   {
     const double c = std::cos(v.yaw_rad), s = std::sin(v.yaw_rad);
-    const double px = v.x_m + p.lks.preview_time_s * (c * v.vx_mps - s * v.vy_mps);
-    const double py = v.y_m + p.lks.preview_time_s * (s * v.vx_mps + c * v.vy_mps);
+    const double t = PreviewTime(p.lks, p.vehicle, p.eps, std::hypot(v.vx_mps, v.vy_mps));
+    const double px = v.x_m + t * (c * v.vx_mps - s * v.vy_mps);
+    const double py = v.y_m + t * (s * v.vx_mps + c * v.vy_mps);
     std::vector<Eigen::Vector2f> cross1 = {{float(px - 0.5), float(py)}, {float(px + 0.5), float(py)}};
     std::vector<Eigen::Vector2f> cross2 = {{float(px), float(py - 0.5)}, {float(px), float(py + 0.5)}};
     Ribbon(sc.ground, cross1, 0.12f, 0.03f, kPreview);

@@ -21,6 +21,7 @@ target_include_directories(lksim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lksim_tests PRIVATE lksim_app_common lksim_render lksim_gui_logic PkgConfig::OSMESA GTest::gtest GTest::gtest_main)
 target_compile_definitions(lksim_tests PRIVATE
   LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  LKSIM_BUILD_DIR="${CMAKE_BINARY_DIR}"
   LKSIM_BINARY="$<TARGET_FILE:lksim>")
 add_dependencies(lksim_tests lksim)
 gtest_discover_tests(lksim_tests DISCOVERY_TIMEOUT 60)

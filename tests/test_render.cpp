@@ -174,7 +174,8 @@ const Golden kGoldens[] = {
 
 TEST(Golden, FramesMatchTheGoldens) {
   const bool update = std::getenv("LKSIM_UPDATE_GOLDEN") != nullptr;
-  const std::string out_dir = fs::current_path().string() + "/golden_out";
+  // Under the build tree, wherever the tests run from (never the source tree).
+  const std::string out_dir = std::string(LKSIM_BUILD_DIR) + "/golden_out";
   fs::create_directories(out_dir);
   for (const Golden& g : kGoldens) {
     const std::string actual = out_dir + "/" + g.name + ".png";

@@ -106,13 +106,14 @@ void StatePanel(Session& s) {
   ImGui::Text("mode              %s", ModeName(t.mode));
   ImGui::Text("driver operating  %s", t.driver_operating ? "yes" : "no");
   const double remaining = p.lks.hands_off_hold_s - s.state().detector.below_for_s;
-  if (t.driver_operating && remaining >= 0 && std::fabs(t.torsion_bar_torque_nm) <= p.lks.torque_threshold_nm)
+  if (t.driver_operating && remaining >= 0 && std::fabs(t.estimated_driver_torque_nm) <= p.lks.torque_threshold_nm)
     ImGui::Text("hands-off in      %.2f s", remaining);
   else
     ImGui::Text("hands-off in      -");
   ImGui::Text("LDW               %s", t.ldw_warning ? "WARNING" : "off");
   ImGui::Text("TLC               %.2f s", t.tlc_s);
   ImGui::Text("torsion bar       %+.2f N m", t.torsion_bar_torque_nm);
+  ImGui::Text("driver estimate   %+.2f N m", t.estimated_driver_torque_nm);
   ImGui::Text("motor current     %+.1f A", t.eps.motor_current_a);
   ImGui::Text("motor voltage     %+.2f V", t.motor_voltage_v);
   ImGui::Text("lateral offset    %+.2f m", t.lateral_offset_m);
@@ -138,11 +139,11 @@ void TuningPanel(Session& s, const UiState& ui) {
   slider("torque threshold", &p.lks.torque_threshold_nm, 0.2f, 5.0f, "%.2f N m");
   slider("hold time", &p.lks.hands_off_hold_s, 0.0f, 3.0f, "%.2f s");
   slider("preview time", &p.lks.preview_time_s, 0.3f, 4.0f, "%.2f s");
-  slider("PID kp", &p.lks.pid.kp, 0.0f, 40.0f, "%.1f V/rad");
-  slider("PID ki", &p.lks.pid.ki, 0.0f, 20.0f, "%.1f V/(rad s)");
-  slider("PID kd", &p.lks.pid.kd, 0.0f, 2.0f, "%.2f V s/rad");
+  slider("angle loop kp", &p.lks.pid.kp, 0.0f, 60.0f, "%.1f V/rad");
+  slider("angle loop ki", &p.lks.pid.ki, 0.0f, 200.0f, "%.1f V/(rad s)");
+  slider("angle loop kd", &p.lks.pid.kd, 0.0f, 2.0f, "%.2f V s/rad");
   double kmh = p.speed.target_speed_mps * 3.6;
-  slider("speed", &kmh, 0.0f, 120.0f, "%.0f km/h");
+  slider("speed", &kmh, 0.0f, 130.0f, "%.0f km/h");
   p.speed.target_speed_mps = kmh / 3.6;
   slider("road friction", &p.friction, 0.1f, 1.2f, "%.2f");
   slider("assist gain", &p.eps.assist.gain_standstill, 0.0f, 15.0f, "%.1f");
