@@ -63,8 +63,10 @@ work = sys.argv[1]
 rows = list(csv.DictReader(open(f"{work}/log.csv")))
 assert len(rows) > 100, f"too few log rows: {len(rows)}"
 assert all(len(r) == len(rows[0]) and None not in r.values() for r in rows), "a partial row in the log"
-pushed = [r for r in rows if float(r["driver_torque_nm"]) > 0.5]
-assert pushed, "holding -> gave no positive driver torque"
+# -> steers right: a negative torque (positive steers left).
+pushed = [r for r in rows if float(r["driver_torque_nm"]) < -0.5]
+assert pushed, "holding -> gave no negative (right-steering) driver torque"
+assert not any(float(r["driver_torque_nm"]) > 0.5 for r in rows), "holding -> steered left"
 assert any(r["mode"] == "assist" for r in pushed), "no assist while the driver pushed"
 t_push_end = float(pushed[-1]["time_s"])
 after = [r for r in rows if float(r["time_s"]) > t_push_end + 0.3]

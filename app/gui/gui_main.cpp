@@ -63,10 +63,10 @@ App* g_app = nullptr;
 void KeyCallback(GLFWwindow* w, int key, int, int action, int mods) {
   if (!g_app || (ImGui::GetCurrentContext() && ImGui::GetIO().WantTextInput)) return;
   Session& s = *g_app->session;
-  // Held arrows set the keyboard torque's direction (the contract:
-  // holding -> gives a positive driver torque).
+  // Held arrows set the keyboard torque's direction: -> steers right, which
+  // is a negative torque (positive steers left, docs/scenario-format.md).
   if (key == GLFW_KEY_RIGHT || key == GLFW_KEY_LEFT) {
-    const int dir = key == GLFW_KEY_RIGHT ? +1 : -1;
+    const int dir = key == GLFW_KEY_RIGHT ? -1 : +1;
     if (action == GLFW_PRESS) s.input.key_direction = dir;
     if (action == GLFW_RELEASE && s.input.key_direction == dir) s.input.key_direction = 0;
     return;

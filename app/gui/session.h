@@ -18,7 +18,7 @@ namespace lksim {
 struct DriverInput {
   bool hands_off = false;        // H: the driver's torque is 0 whatever else says
   bool use_script = true;        // the scenario's driver.torque_nm table
-  int key_direction = 0;         // -1 (right arrow... see gui_main), 0, +1 while an arrow is held
+  int key_direction = 0;         // +1 while <- is held (steer left), -1 while -> is held, else 0
   double key_level_nm = 3.0;     // the level a held arrow ramps to
   double key_ramp_s = 0.3;       // ...in this time
   double key_torque_nm = 0;      // the ramped keyboard torque (state of the ramp)
