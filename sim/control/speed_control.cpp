@@ -13,7 +13,9 @@ double StaticRollingRadius(const VehicleParams& v, int wheel) {
   return MfEffectiveRollingRadius(wheel < 2 ? v.tyre_front : v.tyre_rear, StaticWheelLoads(v)[wheel]);
 }
 
-// MeasuredWheelSlip for a rolling radius already known.
+// A wheel's longitudinal slip as a traction control measures it: wheel
+// speed against the wheel centre's speed along its heading, (Re w - v) / |v|,
+// |v| floored; positive driving.
 double WheelSlip(const TractionControlParams& tc, const VehicleState& s, double delta, int wheel, double re,
                  const VehicleParams& v) {
   double vx = 0, vy = 0;
@@ -31,11 +33,6 @@ SpeedControlParams DefaultSpeedControl(const VehicleParams& v, double target_spe
   c.kp_nm_per_mps = v.mass_kg * radius * 1.0;
   c.ki_nm_per_m = v.mass_kg * radius * 0.25;
   return c;
-}
-
-double MeasuredWheelSlip(const VehicleParams& v, const TractionControlParams& tc, const VehicleState& s,
-                         double delta, int wheel) {
-  return WheelSlip(tc, s, delta, wheel, StaticRollingRadius(v, wheel), v);
 }
 
 void UpdateSpeedControl(const SpeedControlParams& c, const VehicleParams& v, const VehicleState& s, double delta,

@@ -43,12 +43,6 @@ struct SpeedControlState {
 // Speed-controller gains scaled to the vehicle (time constant ~1 s).
 SpeedControlParams DefaultSpeedControl(const VehicleParams& v, double target_speed_mps);
 
-// A wheel's longitudinal slip as a traction control measures it: wheel
-// speed against the wheel centre's speed along its heading, (Re w - v) / |v|,
-// with |v| floored; Re is the static-load rolling radius. Positive driving.
-double MeasuredWheelSlip(const VehicleParams& v, const TractionControlParams& tc, const VehicleState& s,
-                         double road_wheel_angle_rad, int wheel);
-
 // One controller tick of dt_s at time t_s: updates the drive torques.
 void UpdateSpeedControl(const SpeedControlParams& c, const VehicleParams& v, const VehicleState& s,
                         double road_wheel_angle_rad, double t_s, double dt_s, SpeedControlState& st);
