@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lks/lane_keeping.h"
+#include "road/road_drawing.h"
 
 namespace lksim {
 namespace {
@@ -13,6 +14,7 @@ constexpr float kGrass[3] = {0.32f, 0.52f, 0.28f};
 constexpr float kGrassWarn[3] = {0.62f, 0.58f, 0.22f};      // LDW warning: amber-tinted
 constexpr float kGrassDeparted[3] = {0.62f, 0.28f, 0.22f};  // departed: red-tinted
 constexpr float kWhite[3] = {0.95f, 0.95f, 0.95f};
+constexpr float kYellow[3] = {0.95f, 0.78f, 0.15f};
 constexpr float kTrail[3] = {0.15f, 0.45f, 0.95f};
 constexpr float kPreview[3] = {1.0f, 0.85f, 0.1f};
 constexpr float kPathSafe[3] = {0.2f, 0.85f, 0.3f};
@@ -30,29 +32,23 @@ void Ribbon(std::vector<ColoredVertex>& out, const std::vector<Eigen::Vector2f>&
   }
 }
 
-// A band of the road between two lateral offsets, from station s0 to s1.
-void RoadBand(std::vector<ColoredVertex>& out, const Road& road, double s0, double s1, double step, double e0,
-              double e1, float z, const float rgb[3]) {
-  for (double s = s0; s < s1; s += step) {
-    const double sn = std::min(s + step, s1);
-    const RoadPose p = road.PoseAt(s), q = road.PoseAt(sn);
-    auto at = [](const RoadPose& r, double e) {
-      return Eigen::Vector2f(static_cast<float>(r.x_m - e * std::sin(r.heading_rad)),
-                             static_cast<float>(r.y_m + e * std::cos(r.heading_rad)));
-    };
-    const Eigen::Vector2f a = at(p, e0), b = at(p, e1), c = at(q, e0), d = at(q, e1);
-    for (const Eigen::Vector2f& v : {a, b, c, c, b, d}) out.push_back({v.x(), v.y(), z, rgb[0], rgb[1], rgb[2]});
+// Lane surfaces by type: carriageway asphalt, lighter verges and walks.
+const float* LaneColour(LaneType t) {
+  static constexpr float kShoulder[3] = {0.36f, 0.36f, 0.37f};
+  static constexpr float kWalk[3] = {0.55f, 0.54f, 0.52f};
+  static constexpr float kMedian[3] = {0.30f, 0.45f, 0.26f};
+  switch (t) {
+    case LaneType::kDriving: case LaneType::kStop: case LaneType::kParking: return kAsphalt;
+    case LaneType::kShoulder: case LaneType::kBorder: case LaneType::kRestricted: case LaneType::kBiking:
+      return kShoulder;
+    case LaneType::kSidewalk: case LaneType::kCurb: return kWalk;
+    default: return kMedian;
   }
 }
 
-// A solid or dashed line of width 0.12 m at lateral offset e (3 m dashes, 9 m period).
-void Marking(std::vector<ColoredVertex>& out, const Road& road, double s0, double s1, double e, bool dashed) {
-  if (!dashed) {
-    RoadBand(out, road, s0, s1, 1.0, e - 0.06, e + 0.06, 0.012f, kWhite);
-    return;
-  }
-  for (double s = std::floor(s0 / 9.0) * 9.0; s < s1; s += 9.0)
-    RoadBand(out, road, std::max(s, s0), std::min(s + 3.0, s1), 1.0, e - 0.06, e + 0.06, 0.012f, kWhite);
+void AddQuad(std::vector<ColoredVertex>& out, const GroundQuad& q, float z, const float rgb[3]) {
+  for (int i : {0, 1, 2, 2, 1, 3})
+    out.push_back({static_cast<float>(q.x[i]), static_cast<float>(q.y[i]), z, rgb[0], rgb[1], rgb[2]});
 }
 
 Mat4f Pose(double x, double y, double z, double yaw) {
@@ -140,7 +136,6 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
   Scene sc;
   const VehicleState& v = now.vehicle;
   const Road& road = p.road;
-  const double half = road.lane_width_m() / 2;
   sc.ldw_warning = now.ldw_warning;
   sc.lane_departure = now.lane_departure;
 
@@ -185,21 +180,19 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
     const Eigen::Vector2f q[4] = {{cx - r, cy - r}, {cx + r, cy - r}, {cx - r, cy + r}, {cx + r, cy + r}};
     for (int i : {0, 1, 2, 2, 1, 3}) sc.ground.push_back({q[i].x(), q[i].y(), -0.02f, grass[0], grass[1], grass[2]});
   }
-  // Each side: a line with a 0.5 m shoulder, a dashed line with the
-  // neighbouring lane beyond it, or (road edge) no line and the asphalt
-  // ending at the road edge.
-  const LaneMarkings& mk = road.markings;
-  const LaneBoundaries bounds = road.BoundariesAt(now.station_m);
-  auto outer = [&](LaneEdge e, double boundary, double sign) {
-    if (e == LaneEdge::kRoadEdge) return boundary;
-    return sign * (half + (e == LaneEdge::kDashed ? road.lane_width_m() : 0.0) + 0.5);
-  };
-  RoadBand(sc.ground, road, s_lo, s_hi, 1.0, outer(mk.right, bounds.right_m, -1), outer(mk.left, bounds.left_m, 1),
-           0.0f, kAsphalt);
-  if (mk.left != LaneEdge::kRoadEdge) Marking(sc.ground, road, s_lo, s_hi, half, mk.left_dashed());
-  if (mk.right != LaneEdge::kRoadEdge) Marking(sc.ground, road, s_lo, s_hi, -half, mk.right_dashed());
-  if (mk.left_dashed()) Marking(sc.ground, road, s_lo, s_hi, half + road.lane_width_m(), false);
-  if (mk.right_dashed()) Marking(sc.ground, road, s_lo, s_hi, -half - road.lane_width_m(), false);
+  // Every lane of every road in view, and its marks, as the road says. A
+  // segment road runs on past its ends as straight tangents.
+  RoadDrawing drawing;
+  const double reach = cam.kind == CameraKind::kTop ? std::hypot(cam.top_view_width_m, cam.top_view_width_m / aspect)
+                                                     : 220.0;
+  if (!road.ends()) {
+    DrawRoad(road.network().roads.front(), s_lo, s_hi, 1.0, true, &drawing);
+  } else {
+    for (const NetworkRoad& r : road.network().roads)
+      for (const auto& [a, b] : RoadRangesNear(r, v.x_m, v.y_m, reach)) DrawRoad(r, a, b, 1.0, false, &drawing);
+  }
+  for (const LaneQuad& q : drawing.lanes) AddQuad(sc.ground, q.quad, 0.0f, LaneColour(q.type));
+  for (const MarkQuad& q : drawing.marks) AddQuad(sc.ground, q.quad, 0.012f, q.yellow ? kYellow : kWhite);
   Ribbon(sc.ground, trail, 0.07f, 0.02f, kTrail);
   // The predicted path, red when TLC is under the threshold (a crossing soon).
   const double horizon = std::min(now.tlc_s, 5.0);

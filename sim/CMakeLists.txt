@@ -14,6 +14,10 @@ add_library(lksim_sim STATIC
   control/speed_control.cpp
   lks/lane_keeping.cpp
   road/road.cpp
+  road/geometry.cpp
+  road/lanes.cpp
+  road/network.cpp
+  road/road_drawing.cpp
   eps/eps_model.cpp
   lks/tlc.cpp
   lks/preview.cpp

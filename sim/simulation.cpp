@@ -31,7 +31,8 @@ State InitialState(const Params& p, double initial_speed_mps) {
   State s;
   const double v0 = initial_speed_mps >= 0 ? initial_speed_mps : p.speed.target_speed_mps;
   s.vehicle = VehicleAtSpeed(p.vehicle, v0);
-  const RoadPose start = p.road.PoseAt(0);
+  const RoadPose start = p.road.PoseAt(p.road.start_station_m());
+  s.station_m = p.road.start_station_m();
   s.vehicle.x_m = start.x_m;
   s.vehicle.y_m = start.y_m;
   s.vehicle.yaw_rad = start.heading_rad;

@@ -166,7 +166,7 @@ Road ReadRoad(const JsonReader& road, const VehicleParams& v) {
     segments.push_back({RoadSegment::Kind::kStraight, 5000, 0, 0});
     stated.push_back(std::nullopt);
   }
-  Road built(segments, lane, start);
+  LaneMarkings markings;
   for (const char* side : {"left_edge", "right_edge"}) {
     const std::string style = road.String(side, "solid");
     LaneEdge edge = LaneEdge::kSolid;
@@ -174,9 +174,10 @@ Road ReadRoad(const JsonReader& road, const VehicleParams& v) {
     else if (style == "road_edge") edge = LaneEdge::kRoadEdge;
     else if (style != "solid")
       road.Fail(side, "expected \"solid\", \"dashed\" or \"road_edge\", got '" + style + "'");
-    (std::string(side) == "left_edge" ? built.markings.left : built.markings.right) = edge;
+    (std::string(side) == "left_edge" ? markings.left : markings.right) = edge;
   }
-  built.markings.road_edge_offset_m = road.Number("road_edge_offset_m", 0.25, Range::Closed(0, 2));
+  markings.road_edge_offset_m = road.Number("road_edge_offset_m", 0.25, Range::Closed(0, 2));
+  Road built(segments, lane, start, markings);
   double s = 0;
   for (size_t i = 0; i < segments.size(); ++i) {
     if (i > 0 && stated[i]) {

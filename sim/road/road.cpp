@@ -2,17 +2,124 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace lksim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// A closed loop is unrolled this far (250 km/h for an hour, and some).
+constexpr double kMaxRouteM = 400e3;
+constexpr size_t kMaxPieces = 100000;
 
-// 5-point Gauss-Legendre nodes and weights on [-1, 1].
-constexpr double kGaussX[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                               0.9061798459386640};
-constexpr double kGaussW[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                               0.4786286704993665, 0.2369268850561891};
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// A segment road as a network of one road: the reference line is the lane's
+// centre, the lane is -1 (right of a lane offset of half its width), and
+// the lanes beyond each side follow the side's markings.
+std::shared_ptr<RoadNetwork> SegmentNetwork(const std::vector<RoadSegment>& segments, double w, RoadPose start,
+                                            const LaneMarkings& mk) {
+  auto net = std::make_shared<RoadNetwork>();
+  net->file = "road.segments";
+  NetworkRoad r;
+  r.id = "segments";
+  RoadPose pose = start;
+  double s = 0;
+  for (const RoadSegment& seg : segments) {
+    PlanGeometry g;
+    g.kind = seg.kind == RoadSegment::Kind::kStraight ? PlanGeometry::Kind::kLine
+             : seg.kind == RoadSegment::Kind::kArc    ? PlanGeometry::Kind::kArc
+                                                      : PlanGeometry::Kind::kSpiral;
+    g.s_m = s, g.x_m = pose.x_m, g.y_m = pose.y_m, g.heading_rad = pose.heading_rad, g.length_m = seg.length_m;
+    g.curvature_start_1pm = seg.curvature_start_1pm;
+    g.curvature_end_1pm = seg.kind == RoadSegment::Kind::kArc ? seg.curvature_start_1pm : seg.curvature_end_1pm;
+    g.Prepare();
+    pose = g.EndPose();
+    s += seg.length_m;
+    r.geometry.push_back(g);
+  }
+  r.length_m = s;
+  r.lane_offset.records.push_back({0, w / 2, 0, 0, 0});
+  LaneSection ls;
+  ls.s_m = 0, ls.end_m = s;
+  auto mark = [](MarkType t) { RoadMark m; m.type = t; return std::vector<RoadMark>{m}; };
+  auto edge_mark = [&](LaneEdge e) {
+    return mark(e == LaneEdge::kSolid ? MarkType::kSolid : e == LaneEdge::kDashed ? MarkType::kBroken : MarkType::kNone);
+  };
+  auto lane = [](int id, LaneType type, double width, std::vector<RoadMark> marks) {
+    Lane l;
+    l.id = id, l.type = type, l.type_name = type == LaneType::kDriving ? "driving" : "shoulder";
+    l.width.records.push_back({0, width, 0, 0, 0});
+    l.marks = std::move(marks);
+    return l;
+  };
+  ls.center.marks = edge_mark(mk.left);
+  ls.right.push_back(lane(-1, LaneType::kDriving, w, edge_mark(mk.right)));
+  // Beyond each side: a neighbouring lane (dashed) and a shoulder, a shoulder
+  // (solid), or a verge to the road edge (unmarked).
+  for (int side : {1, -1}) {
+    const LaneEdge e = side > 0 ? mk.left : mk.right;
+    std::vector<Lane>& out = side > 0 ? ls.left : ls.right;
+    int id = side > 0 ? 1 : -2;
+    if (e == LaneEdge::kDashed) {
+      out.push_back(lane(id, LaneType::kDriving, w, mark(MarkType::kSolid)));
+      id += side;
+    }
+    out.push_back(lane(id, LaneType::kShoulder, e == LaneEdge::kRoadEdge ? mk.road_edge_offset_m : 0.5,
+                       mark(MarkType::kNone)));
+  }
+  r.sections.push_back(ls);
+  net->roads.push_back(std::move(r));
+  return net;
+}
+
+// The lateral position (road frame) of the side of lane `id` that faces
+// `toward` (+1 left, -1 right), extended over paved verges beyond when the
+// border there is unmarked.
+double LaneSideT(const NetworkRoad& road, int sec, int id, double s, int toward) {
+  const LaneSection& ls = road.sections[sec];
+  const double ds = s - ls.s_m;
+  double t, t1, t2;
+  // The border on that side belongs to lane `owner`: the lane itself when
+  // `toward` points away from the centre, else its inner neighbour.
+  auto owner_of = [](int lane, int dir) { return (lane > 0) == (dir > 0) ? lane : (lane > 0 ? lane - 1 : lane + 1); };
+  int owner = owner_of(id, toward);
+  road.BorderAt(sec, owner, s, &t, &t1, &t2);
+  const Lane* ol = ls.Find(owner);
+  const RoadMark* m = ol ? ol->MarkAt(ds) : nullptr;
+  if (m && m->type != MarkType::kNone) return t;
+  // Unmarked: across the lanes beyond while they are paved verges.
+  int next = id + toward;
+  if (next == 0) next = toward;
+  for (const Lane* l = ls.Find(next); l && IsPavedVerge(l->type); l = ls.Find(next)) {
+    road.BorderAt(sec, owner_of(next, toward), s, &t, &t1, &t2);
+    next += toward;
+    if (next == 0) next = toward;
+  }
+  return t;
+}
+
+// Marks the sections of `road` that carry the lane, from `sec` (holding
+// `lane`) in direction `dir` (+1: increasing s), following the lanes' links.
+// Returns the last section reached.
+int FollowLane(const NetworkRoad& road, int sec, int lane, int dir, std::vector<int>& lanes) {
+  lanes[sec] = lane;
+  while (true) {
+    const int next = sec + dir;
+    if (next < 0 || next >= static_cast<int>(road.sections.size())) return sec;
+    const Lane* l = road.sections[sec].Find(lane);
+    int id = lane;
+    if (dir > 0 && l->has_successor) id = l->successor;
+    if (dir < 0 && l->has_predecessor) id = l->predecessor;
+    if (id == 0 || !road.sections[next].Find(id)) return sec;
+    sec = next, lane = id;
+    lanes[sec] = lane;
+  }
+}
 
 }  // namespace
 
@@ -22,128 +129,198 @@ double WrapAngle(double a) {
   return a - kPi;
 }
 
-Road::Road(std::vector<RoadSegment> segments, double lane_width_m, RoadPose start)
-    : segments_(std::move(segments)), lane_width_m_(lane_width_m) {
-  RoadPose pose = start;
-  double s = 0;
-  for (const RoadSegment& seg : segments_) {
-    Built b{seg, s, pose, {}};
-    b.start.curvature_1pm = seg.curvature_start_1pm;
-    if (seg.kind == RoadSegment::Kind::kClothoid) {
-      b.table.push_back(b.start);
-      for (double u = 1.0; u <= seg.length_m; u += 1.0) b.table.push_back(PoseInSegment(b, u));
-    }
-    built_.push_back(b);
-    pose = PoseInSegment(b, seg.length_m);
-    s += seg.length_m;
+Road::Road() : Road({{RoadSegment::Kind::kStraight, 5000, 0, 0}}, 3.5) {}
+
+Road::Road(std::vector<RoadSegment> segments, double lane_width_m, RoadPose start, LaneMarkings markings)
+    : network_(SegmentNetwork(segments, lane_width_m, start, markings)), lane_width_m_(lane_width_m) {
+  const NetworkRoad& r = network_->roads.front();
+  RoutePiece p;
+  p.road = &r, p.length_m = r.length_m, p.lane_of_section = {-1};
+  route_.push_back(p);
+  length_m_ = r.length_m;
+}
+
+Road::Road(std::shared_ptr<const RoadNetwork> network, const std::string& road_id, int lane_id, double start_s_m)
+    : network_(std::move(network)), ends_(true) {
+  const NetworkRoad* first = network_->Find(road_id);
+  if (!first) {
+    std::string ids;
+    for (const NetworkRoad& r : network_->roads) ids.append(ids.empty() ? "" : ", ").append(r.id);
+    throw std::invalid_argument("road_id: no road '" + road_id + "' in " + network_->file + " (its roads: " + ids + ")");
   }
-  length_m_ = s;
+  if (first->sections.empty()) throw std::invalid_argument("road_id: road '" + road_id + "' has no lanes");
+  if (!(start_s_m >= 0 && start_s_m <= first->length_m))
+    throw std::invalid_argument("start_s_m: " + Num(start_s_m) + " m is not on road '" + road_id + "' (0 to " +
+                                Num(first->length_m) + " m)");
+  const LaneSection& ls = first->sections[first->SectionIndexAt(start_s_m)];
+  const Lane* lane = lane_id == 0 ? nullptr : ls.Find(lane_id);
+  if (!lane) {
+    std::string ids;
+    for (auto it = ls.left.rbegin(); it != ls.left.rend(); ++it) ids.append(" ").append(std::to_string(it->id));
+    for (const Lane& l : ls.right) ids.append(" ").append(std::to_string(l.id));
+    throw std::invalid_argument("lane_id: road '" + road_id + "' has no lane " + std::to_string(lane_id) +
+                                " at s = " + Num(start_s_m) + " m (its lanes there:" + ids + ")");
+  }
+  if (!IsDrivable(lane->type))
+    throw std::invalid_argument("lane_id: lane " + std::to_string(lane_id) + " of road '" + road_id +
+                                "' is a '" + lane->type_name + "' lane, not one a car is kept in");
+  double t_in, t_out, d1, d2;
+  const int sec = first->SectionIndexAt(start_s_m);
+  first->BorderAt(sec, lane_id > 0 ? lane_id - 1 : lane_id + 1, start_s_m, &t_in, &d1, &d2);
+  first->BorderAt(sec, lane_id, start_s_m, &t_out, &d1, &d2);
+  lane_width_m_ = std::fabs(t_in - t_out);
+  BuildRoute(first, lane_id, start_s_m);
 }
 
-LaneBoundaries Road::BoundariesAt(double /*station_m*/) const {
-  const double half = lane_width_m_ / 2;
-  const double edge = markings.road_edge_offset_m;
-  return {half + (markings.left == LaneEdge::kRoadEdge ? edge : 0.0),
-          -half - (markings.right == LaneEdge::kRoadEdge ? edge : 0.0)};
+void Road::BuildRoute(const NetworkRoad* road, int lane, double start_s) {
+  bool reversed = lane > 0;
+  const int dir0 = reversed ? -1 : 1;
+  int sec = road->SectionIndexAt(start_s);
+  double station = 0;
+  bool first = true;
+  while (true) {
+    RoutePiece p;
+    p.road = road, p.reversed = reversed, p.station_m = station;
+    p.lane_of_section.assign(road->sections.size(), 0);
+    const int dir = reversed ? -1 : 1;
+    const int last = FollowLane(*road, sec, lane, dir, p.lane_of_section);
+    const int behind = first ? FollowLane(*road, sec, lane, -dir, p.lane_of_section) : sec;
+    const int n = static_cast<int>(road->sections.size());
+    auto sec_start = [&](int i) { return road->sections[i].s_m; };
+    auto sec_end = [&](int i) { return i + 1 < n ? road->sections[i + 1].s_m : road->length_m; };
+    const double enter = reversed ? sec_end(behind) : sec_start(behind);
+    const double exit = reversed ? sec_start(last) : sec_end(last);
+    p.enter_s_m = enter;
+    p.length_m = std::fabs(exit - enter);
+    if (first) start_station_m_ = std::fabs(start_s - enter);
+    route_.push_back(p);
+    station += p.length_m;
+    first = false;
+    const int lane_now = p.lane_of_section[last];
+    const std::string where = "lane " + std::to_string(lane_now) + " of road '" + road->id + "'";
+    if ((dir > 0 && last + 1 < n) || (dir < 0 && last > 0)) {
+      end_reason_ = where + " ends at s = " + Num(exit) + " m";
+      break;
+    }
+    const RoadLink& link = reversed ? road->predecessor : road->successor;
+    if (!link.present) {
+      end_reason_ = "road '" + road->id + "' has no " + (reversed ? "predecessor" : "successor");
+      break;
+    }
+    if (link.element_type != "road") {
+      end_reason_ = "road '" + road->id + "' leads into junction '" + link.element_id +
+                    "', and lksim does not follow junctions";
+      break;
+    }
+    const NetworkRoad* next = network_->Find(link.element_id);
+    if (!next || next->sections.empty()) {
+      end_reason_ = "road '" + road->id + "' links to road '" + link.element_id + "', which has no lanes";
+      break;
+    }
+    const Lane* l = road->sections[last].Find(lane_now);
+    int next_lane = reversed == link.at_end ? lane_now : -lane_now;
+    if (!reversed && l->has_successor) next_lane = l->successor;
+    if (reversed && l->has_predecessor) next_lane = l->predecessor;
+    const int entry = link.at_end ? static_cast<int>(next->sections.size()) - 1 : 0;
+    const Lane* nl = next_lane == 0 ? nullptr : next->sections[entry].Find(next_lane);
+    if (!nl || !IsDrivable(nl->type)) {
+      end_reason_ = where + " does not continue into road '" + next->id + "'";
+      break;
+    }
+    if (station >= kMaxRouteM || route_.size() >= kMaxPieces) {
+      end_reason_ = "the route reaches lksim's limit of " + Num(kMaxRouteM / 1000) + " km";
+      break;
+    }
+    road = next, lane = next_lane, reversed = link.at_end, sec = entry;
+  }
+  (void)dir0;
+  length_m_ = station;
 }
 
-RoadPose Road::PoseInSegment(const Built& b, double u) const {
-  const RoadPose& p0 = b.start;
-  RoadPose p;
-  const double k0 = b.seg.curvature_start_1pm;
-  switch (b.seg.kind) {
-    case RoadSegment::Kind::kStraight:
-      p.x_m = p0.x_m + u * std::cos(p0.heading_rad);
-      p.y_m = p0.y_m + u * std::sin(p0.heading_rad);
-      p.heading_rad = p0.heading_rad;
-      p.curvature_1pm = 0;
-      break;
-    case RoadSegment::Kind::kArc: {
-      const double h = p0.heading_rad + k0 * u;
-      if (std::fabs(k0) < 1e-12) {
-        p.x_m = p0.x_m + u * std::cos(p0.heading_rad);
-        p.y_m = p0.y_m + u * std::sin(p0.heading_rad);
-      } else {
-        p.x_m = p0.x_m + (std::sin(h) - std::sin(p0.heading_rad)) / k0;
-        p.y_m = p0.y_m - (std::cos(h) - std::cos(p0.heading_rad)) / k0;
-      }
-      p.heading_rad = h;
-      p.curvature_1pm = k0;
-      break;
-    }
-    case RoadSegment::Kind::kClothoid: {
-      // Heading is quadratic in u; position by Gauss-Legendre over pieces of
-      // at most 2 m (error far below a micrometre for road clothoids).
-      const double c = (b.seg.curvature_end_1pm - k0) / b.seg.length_m;
-      auto heading = [&](double v) { return p0.heading_rad + k0 * v + 0.5 * c * v * v; };
-      // Start from the tabulated pose at or below u, when there is a table.
-      const int from = b.table.empty() ? 0 : std::min<int>(static_cast<int>(u), static_cast<int>(b.table.size()) - 1);
-      const double u0 = from;
-      const double x0 = b.table.empty() ? p0.x_m : b.table[from].x_m;
-      const double y0 = b.table.empty() ? p0.y_m : b.table[from].y_m;
-      const int pieces = std::max(1, static_cast<int>(std::ceil((u - u0) / 2.0)));
-      const double w = (u - u0) / pieces;
-      double x = x0, y = y0;
-      for (int k = 0; k < pieces; ++k) {
-        const double mid = u0 + (k + 0.5) * w;
-        for (int g = 0; g < 5; ++g) {
-          const double v = mid + 0.5 * w * kGaussX[g];
-          x += 0.5 * w * kGaussW[g] * std::cos(heading(v));
-          y += 0.5 * w * kGaussW[g] * std::sin(heading(v));
-        }
-      }
-      p.x_m = x;
-      p.y_m = y;
-      p.heading_rad = heading(u);
-      p.curvature_1pm = k0 + c * u;
-      break;
-    }
+const RoutePiece& Road::PieceAt(double station) const {
+  auto it = std::upper_bound(route_.begin(), route_.end(), station,
+                             [](double v, const RoutePiece& p) { return v < p.station_m; });
+  return *(it == route_.begin() ? it : it - 1);
+}
+
+RoadPose Road::ReferencePoseAt(double station) const {
+  // Beyond the route's ends: straight tangents.
+  const double clamped = std::clamp(station, 0.0, length_m_);
+  const RoutePiece& piece = PieceAt(clamped);
+  RoadPose p = piece.road->ReferencePose(piece.RoadS(clamped));
+  if (piece.reversed) p.heading_rad += kPi, p.curvature_1pm = -p.curvature_1pm;
+  if (station != clamped) {
+    const double extra = station - clamped;
+    p.x_m += extra * std::cos(p.heading_rad), p.y_m += extra * std::sin(p.heading_rad), p.curvature_1pm = 0;
   }
   return p;
 }
 
-RoadPose Road::PoseAt(double s) const {
-  if (built_.empty()) {
-    RoadPose p;
-    p.x_m = s;
-    return p;
+Road::LaneAt Road::KeptLane(double station) const {
+  const double clamped = std::clamp(station, 0.0, length_m_);
+  const RoutePiece& piece = PieceAt(clamped);
+  const NetworkRoad& road = *piece.road;
+  double s = std::clamp(piece.RoadS(clamped), 0.0, road.length_m);
+  int sec = road.SectionIndexAt(s);
+  // Behind the route's start the lane may not exist: use the nearest section that has it.
+  if (piece.lane_of_section[sec] == 0) {
+    int best = -1;
+    for (int i = 0; i < static_cast<int>(piece.lane_of_section.size()); ++i)
+      if (piece.lane_of_section[i] != 0 && (best < 0 || std::abs(i - sec) < std::abs(best - sec))) best = i;
+    if (best < 0) return {};
+    const double lo = road.sections[best].s_m;
+    const double hi = best + 1 < static_cast<int>(road.sections.size()) ? road.sections[best + 1].s_m : road.length_m;
+    s = std::clamp(s, lo, hi), sec = best;
   }
-  // Beyond the ends: straight tangent extensions.
-  if (s < 0) {
-    RoadPose p = built_.front().start;
-    p.x_m += s * std::cos(p.heading_rad);
-    p.y_m += s * std::sin(p.heading_rad);
-    p.curvature_1pm = 0;
-    return p;
+  const int lane = piece.lane_of_section[sec];
+  double ti, ti1, ti2, to, to1, to2;
+  road.BorderAt(sec, lane > 0 ? lane - 1 : lane + 1, s, &ti, &ti1, &ti2);
+  road.BorderAt(sec, lane, s, &to, &to1, &to2);
+  LaneAt r;
+  r.centre_m = 0.5 * (ti + to), r.slope = 0.5 * (ti1 + to1), r.second_1pm = 0.5 * (ti2 + to2);
+  r.left_m = LaneSideT(road, sec, lane, s, +1);
+  r.right_m = LaneSideT(road, sec, lane, s, -1);
+  if (piece.reversed) {
+    // The route's left is the road's right; s runs the other way.
+    r.centre_m = -r.centre_m, r.second_1pm = -r.second_1pm;
+    const double left = -r.right_m;
+    r.right_m = -r.left_m, r.left_m = left;
   }
-  if (s > length_m_) {
-    RoadPose p = PoseInSegment(built_.back(), built_.back().seg.length_m);
-    const double extra = s - length_m_;
-    p.x_m += extra * std::cos(p.heading_rad);
-    p.y_m += extra * std::sin(p.heading_rad);
-    p.curvature_1pm = 0;
-    return p;
-  }
-  auto it = std::upper_bound(built_.begin(), built_.end(), s,
-                             [](double v, const Built& b) { return v < b.s0; });
-  const Built& b = *(it - 1);
-  return PoseInSegment(b, s - b.s0);
+  return r;
+}
+
+LaneBoundaries Road::BoundariesAt(double station) const {
+  const LaneAt l = KeptLane(station);
+  return {l.left_m - l.centre_m, l.right_m - l.centre_m};
+}
+
+RoadPose Road::PoseAt(double station) const {
+  const RoadPose ref = ReferencePoseAt(station);
+  const LaneAt l = KeptLane(station);
+  RoadPose p;
+  p.x_m = ref.x_m - l.centre_m * std::sin(ref.heading_rad);
+  p.y_m = ref.y_m + l.centre_m * std::cos(ref.heading_rad);
+  // The offset curve's tangent is (1 - k t) T + t' N.
+  const double stretch = 1.0 - ref.curvature_1pm * l.centre_m;
+  p.heading_rad = ref.heading_rad + std::atan2(l.slope, stretch);
+  p.curvature_1pm = ref.curvature_1pm / stretch + l.second_1pm;
+  return p;
 }
 
 RoadPoint Road::Project(double x, double y, double hint) const {
   // Without a hint, a coarse search on a 1 m grid; then Newton on the
-  // tangent condition (P - C(s)) . T(s) = 0.
+  // tangent condition (P - C(s)) . T(s) = 0 on the reference line.
   double s = hint;
   if (hint < 0) {
     double best_d2 = 1e300;
-    for (double c = -50.0; c <= length_m_ + 50.0; c += 1.0) {
-      const RoadPose p = PoseAt(c);
+    for (double c = -50.0; c <= std::min(length_m_, 20e3) + 50.0; c += 1.0) {
+      const RoadPose p = ReferencePoseAt(c);
       const double d2 = (x - p.x_m) * (x - p.x_m) + (y - p.y_m) * (y - p.y_m);
       if (d2 < best_d2) best_d2 = d2, s = c;
     }
   }
+  RoadPose p = ReferencePoseAt(s);
   for (int it = 0; it < 12; ++it) {
-    const RoadPose p = PoseAt(s);
     const double tx = std::cos(p.heading_rad), ty = std::sin(p.heading_rad);
     const double dx = x - p.x_m, dy = y - p.y_m;
     const double along = dx * tx + dy * ty;
@@ -151,14 +328,16 @@ RoadPoint Road::Project(double x, double y, double hint) const {
     const double denom = 1.0 - p.curvature_1pm * lateral;
     const double step = along / (std::fabs(denom) > 0.1 ? denom : 0.1);
     s += std::clamp(step, -5.0, 5.0);
+    p = ReferencePoseAt(s);
     if (std::fabs(step) < 1e-10) break;
   }
-  const RoadPose p = PoseAt(s);
+  const LaneAt l = KeptLane(s);
+  const double stretch = 1.0 - p.curvature_1pm * l.centre_m;
   RoadPoint r;
   r.station_m = s;
-  r.heading_rad = p.heading_rad;
-  r.curvature_1pm = p.curvature_1pm;
-  r.lateral_offset_m = -(x - p.x_m) * std::sin(p.heading_rad) + (y - p.y_m) * std::cos(p.heading_rad);
+  r.heading_rad = p.heading_rad + std::atan2(l.slope, stretch);
+  r.curvature_1pm = p.curvature_1pm / stretch + l.second_1pm;
+  r.lateral_offset_m = -(x - p.x_m) * std::sin(p.heading_rad) + (y - p.y_m) * std::cos(p.heading_rad) - l.centre_m;
   return r;
 }
 

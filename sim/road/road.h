@@ -1,13 +1,25 @@
 #pragma once
-// A road centreline made of straight, arc and clothoid segments, with a lane
-// width, and the vehicle's position in road coordinates.
+// The road the car drives on, as the simulation sees it: a route along one
+// lane, over one road or a chain of linked roads, in the lane's own frame.
 //
-// Frenet frame: station s along the centreline from its start, lateral offset
-// e positive to the LEFT of the centreline, heading error = vehicle heading
-// minus centreline heading (wrapped to [-pi, pi]). Curvature is positive for a
-// left turn. Past either end the road continues as a straight tangent line.
+// Two ways to make one: a chain of straight, arc and clothoid segments with a
+// lane width (the scenario's road.segments), or a lane of an OpenDRIVE file
+// (road.file) followed through its successor links. Both become the same
+// data (a RoadNetwork of NetworkRoads), so one code path senses and draws them.
+//
+// Route frame: station s along the route's reference line (on the first
+// road, OpenDRIVE's own s when the lane runs with it); lateral offset e
+// positive to the LEFT and measured from the kept lane's centre along the
+// reference line's normal; heading error = vehicle heading minus the lane
+// centre's heading (wrapped to [-pi, pi]). Curvature is positive for a left
+// turn. Segment roads continue as straight tangents past either end; a file's
+// route ends (ends() is true) where its last road or its lane does.
 
+#include <memory>
+#include <string>
 #include <vector>
+
+#include "road/network.h"
 
 namespace lksim {
 
@@ -19,21 +31,17 @@ struct RoadSegment {
   double curvature_end_1pm = 0;    // clothoid: linear in s from start to end
 };
 
-struct RoadPose {
-  double x_m = 0, y_m = 0, heading_rad = 0, curvature_1pm = 0;
-};
-
-struct RoadPoint {  // a ground point in road coordinates
+struct RoadPoint {  // a ground point in route coordinates
   double station_m = 0;
-  double lateral_offset_m = 0;
-  double heading_rad = 0;     // centreline heading at the station
-  double curvature_1pm = 0;   // centreline curvature at the station
+  double lateral_offset_m = 0;  // from the kept lane's centre, left positive
+  double heading_rad = 0;       // the lane centre's heading at the station
+  double curvature_1pm = 0;     // the lane centre's curvature at the station
 };
 
-// What bounds the lane on one side.
+// What bounds a segment road's lane on one side.
 enum class LaneEdge {
-  kSolid,     // a solid line
-  kDashed,    // a dashed line: a neighbouring lane lies beyond it (drawn by the renderer)
+  kSolid,     // a solid line, with a 0.5 m shoulder beyond
+  kDashed,    // a dashed line with a neighbouring lane beyond it
   kRoadEdge,  // no marking: the paved road ends road_edge_offset_m beyond where the line would be
 };
 
@@ -41,50 +49,81 @@ struct LaneMarkings {
   LaneEdge left = LaneEdge::kSolid;
   LaneEdge right = LaneEdge::kSolid;
   double road_edge_offset_m = 0.25;  // kRoadEdge: distance of the road edge beyond the lane's nominal edge
-  bool left_dashed() const { return left == LaneEdge::kDashed; }
-  bool right_dashed() const { return right == LaneEdge::kDashed; }
 };
 
-// The lateral offsets (left positive) of what the lane keeping system keeps
-// the car between: the inner edges of the lines, or an unmarked road edge.
+// The lateral offsets (left positive, from the lane centre) of what the lane
+// keeping system keeps the car between: the lane's borders (where the lines
+// are centred), or across an unmarked border the edge of the paved verge.
 struct LaneBoundaries {
   double left_m = 0;   // > 0
   double right_m = 0;  // < 0
 };
 
+// One road of a route: which road, which way it is driven, which lane.
+struct RoutePiece {
+  const NetworkRoad* road = nullptr;
+  bool reversed = false;    // driven against the road's s (a left lane, or entered at its end)
+  double station_m = 0;     // route station where the piece begins
+  double length_m = 0;      // its length along the route
+  double enter_s_m = 0;     // road s where it begins
+  std::vector<int> lane_of_section;  // the kept lane in each of the road's sections (0: none)
+  double RoadS(double station_m) const { return reversed ? enter_s_m - (station_m - this->station_m)
+                                                         : enter_s_m + (station_m - this->station_m); }
+};
+
 class Road {
  public:
-  Road() = default;
+  // A 5 km straight with a 3.5 m lane.
+  Road();
   // `start` is the pose of the centreline's first point.
-  Road(std::vector<RoadSegment> segments, double lane_width_m, RoadPose start = {});
+  Road(std::vector<RoadSegment> segments, double lane_width_m, RoadPose start = {}, LaneMarkings markings = {});
+  // Lane `lane_id` of road `road_id` in `network`, from `start_s_m` (road s)
+  // in the lane's direction (right lanes, id < 0, run with s). Throws
+  // std::invalid_argument naming what is missing.
+  Road(std::shared_ptr<const RoadNetwork> network, const std::string& road_id, int lane_id, double start_s_m);
 
+  // The kept lane's width where the car starts, m.
   double lane_width_m() const { return lane_width_m_; }
   double length_m() const { return length_m_; }
-  LaneMarkings markings;
-  // The lane's boundaries at a station (the lines' inner edges, or the road
-  // edge on an unmarked side).
-  LaneBoundaries BoundariesAt(double station_m) const;
-  const std::vector<RoadSegment>& segments() const { return segments_; }
+  // Where the car starts (the lane centre there is its start pose).
+  double start_station_m() const { return start_station_m_; }
+  // True when the route has an end the car must not pass (a file's road).
+  bool ends() const { return ends_; }
+  // Why the route ends where it does ("road 3 has no successor").
+  const std::string& end_reason() const { return end_reason_; }
+  const RoadNetwork& network() const { return *network_; }
+  const std::vector<RoutePiece>& route() const { return route_; }
+  // The piece of the route at a station (the first or last beyond the ends).
+  const RoutePiece& PieceAt(double station_m) const;
 
+  // The lane's boundaries at a station, from its centre.
+  LaneBoundaries BoundariesAt(double station_m) const;
+  // The kept lane's centre line at a station.
   RoadPose PoseAt(double station_m) const;
-  // Projects a ground point onto the centreline. With `station_hint_m` >= 0
-  // (a station within a few metres, e.g. the last one) this is a few Newton
+  // The route's reference line at a station, heading in the route's direction.
+  RoadPose ReferencePoseAt(double station_m) const;
+  // Projects a ground point onto the route. With `station_hint_m` >= 0 (a
+  // station within a few metres, e.g. the last one) this is a few Newton
   // steps from the hint; with a negative hint, a 1 m grid search over the
-  // whole road comes first.
+  // first 20 km comes first.
   RoadPoint Project(double x_m, double y_m, double station_hint_m = -1) const;
 
  private:
-  struct Built {
-    RoadSegment seg;
-    double s0;
-    RoadPose start;
-    std::vector<RoadPose> table;  // clothoids: the pose every 1 m from the start
+  // The kept lane at a station, in the route frame: its centre's offset from
+  // the reference line with two derivatives in s, and its boundaries.
+  struct LaneAt {
+    double centre_m = 0, slope = 0, second_1pm = 0;
+    double left_m = 0, right_m = 0;
   };
-  RoadPose PoseInSegment(const Built& b, double u) const;
-  std::vector<RoadSegment> segments_;
-  std::vector<Built> built_;
+  LaneAt KeptLane(double station_m) const;
+  void BuildRoute(const NetworkRoad* first, int lane_id, double start_s_m);
+  std::shared_ptr<const RoadNetwork> network_;
+  std::vector<RoutePiece> route_;
   double lane_width_m_ = 3.5;
   double length_m_ = 0;
+  double start_station_m_ = 0;
+  bool ends_ = false;
+  std::string end_reason_;
 };
 
 // Wraps an angle to [-pi, pi].

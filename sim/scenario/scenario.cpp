@@ -11,7 +11,7 @@ int Scenario::OutputEverySteps() const {
 
 State Scenario::Start(const Params& p) const {
   State s = InitialState(p, initial_speed_mps);
-  const RoadPose start = p.road.PoseAt(0);
+  const RoadPose start = p.road.PoseAt(p.road.start_station_m());
   s.vehicle.x_m -= initial_offset_m * std::sin(start.heading_rad);
   s.vehicle.y_m += initial_offset_m * std::cos(start.heading_rad);
   s.vehicle.yaw_rad += initial_heading_rad;
