@@ -4,7 +4,8 @@ add_library(lksim_app_common STATIC
   atomic_file.cpp
   cli_args.cpp
   csv_writer.cpp
-  summary_json.cpp)
+  summary_json.cpp
+  warnings.cpp)
 target_include_directories(lksim_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lksim_app_common PUBLIC lksim_sim)
 
@@ -16,7 +17,7 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(lksim lksim_main.cpp cmd_run.cpp cmd_tyre.cpp cmd_bench.cpp cmd_sweep.cpp
-  cmd_render.cpp cmd_imgdiff.cpp cmd_ncap.cpp osmesa_context.cpp video_writer.cpp progress.cpp)
+  cmd_render.cpp cmd_imgdiff.cpp cmd_ncap.cpp cmd_road.cpp osmesa_context.cpp video_writer.cpp progress.cpp)
 target_link_libraries(lksim PRIVATE lksim_app_common lksim_render PkgConfig::OSMESA Threads::Threads)
 
 # The window app: GLFW + libGL, never OSMesa. Its session and panels are a

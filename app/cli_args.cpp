@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace lksim {
@@ -69,6 +70,16 @@ long CliArgs::Integer(const std::string& flag, long def) const {
   const long n = std::strtol(v->c_str(), &end, 10);
   if (v->empty() || *end != '\0') throw UsageError{flag + ": expected an integer, got '" + *v + "'"};
   return n;
+}
+
+void CliArgs::Size(const std::string& flag, int def_w, int def_h, int min_w, int min_h, int* w, int* h) const {
+  *w = def_w, *h = def_h;
+  const auto v = Value(flag);
+  if (!v) return;
+  char extra = 0;
+  if (std::sscanf(v->c_str(), "%dx%d%c", w, h, &extra) != 2 || *w < min_w || *h < min_h || *w > 8192 || *h > 8192)
+    throw UsageError{flag + " must be WxH with " + std::to_string(min_w) + "x" + std::to_string(min_h) +
+                     "..8192x8192 pixels, got '" + *v + "'"};
 }
 
 }  // namespace lksim

@@ -25,6 +25,8 @@ class CliArgs {
   std::vector<std::string> Values(const std::string& flag) const;    // all, in order
   double Number(const std::string& flag, double def) const;          // finite or UsageError
   long Integer(const std::string& flag, long def) const;
+  // "--size WxH": the default when absent, else min..8192 pixels each or UsageError.
+  void Size(const std::string& flag, int def_w, int def_h, int min_w, int min_h, int* w, int* h) const;
   const std::vector<std::string>& positionals() const { return positionals_; }
 
  private:

@@ -62,9 +62,7 @@ int CmdNcap(const Args& args) {
   const long jobs = a.Integer("--jobs", std::max(1u, std::thread::hardware_concurrency()));
   if (jobs < 1 || jobs > 256) throw UsageError{"--jobs must be 1..256"};
   int w = 1600, h = 620;
-  if (const auto s = a.Value("--size"))
-    if (std::sscanf(s->c_str(), "%dx%d", &w, &h) != 2 || w < 320 || h < 200 || w > 8192 || h > 8192)
-      throw UsageError{"--size must be WxH with 320x200..8192x8192 pixels, got '" + *s + "'"};
+  a.Size("--size", 1600, 620, 320, 200, &w, &h);
   const std::string base = a.Value("--base").value_or("paper_case1_straight");
   const std::vector<NcapTest> grid = NcapGrid();
   NcapScenario(grid.front(), base, a.Values("--set"));  // bad input fails before any test runs

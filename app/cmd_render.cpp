@@ -14,6 +14,7 @@
 #include "atomic_file.h"
 #include "cli_args.h"
 #include "commands.h"
+#include "warnings.h"
 #include "io/scenario_loader.h"
 #include "offscreen.h"
 #include "progress.h"
@@ -58,13 +59,8 @@ lane boundaries (Figs. 10, 12, 13, 15). Default size 1600x1000.
 )";
 
 void ParseSize(const CliArgs& a, int def_w, int def_h, int* w, int* h) {
-  *w = def_w;
-  *h = def_h;
-  if (const auto s = a.Value("--size")) {
-    if (std::sscanf(s->c_str(), "%dx%d", w, h) != 2 || *w < 16 || *h < 16 || *w > 8192 || *h > 8192)
-      throw UsageError{"--size must be WxH with 16..8192 pixels, got '" + *s + "'"};
-    if (*w % 2 || *h % 2) throw UsageError{"--size: width and height must be even (H.264, yuv420p)"};
-  }
+  a.Size("--size", def_w, def_h, 16, 16, w, h);
+  if (*w % 2 || *h % 2) throw UsageError{"--size: width and height must be even (H.264, yuv420p)"};
 }
 
 std::string ScenarioPath(const CliArgs& a) {
@@ -85,6 +81,7 @@ int CmdRender(const Args& args) {
   if (outputs != 1) throw UsageError{"give exactly one of --png, --video, --frames"};
   if (a.Has("--png") && !a.Has("--at")) throw UsageError{"--png needs --at T"};
   const Scenario sc = LoadScenario(ScenarioPath(a), a.Values("--set"));
+  WarnOnce(sc);
   FrameInput fi;
   fi.params = &sc.params;
   fi.hud = !a.Has("--no-hud");
@@ -149,6 +146,7 @@ int CmdRender(const Args& args) {
 int RenderBench(const Args& args) {
   const CliArgs a(args, {"--set", "--frames-timed"}, {"--render"});
   const Scenario sc = LoadScenario(a.positionals().empty() ? DefaultScenarioPath() : a.positionals()[0], a.Values("--set"));
+  WarnOnce(sc);
   const int w = 1280, h = 720;
   const double fps = 30;
   std::vector<Telemetry> all;
@@ -199,6 +197,7 @@ int CmdFigure(const Args& args) {
   }
   if (!a.Has("--png")) throw UsageError{"--png FILE is required"};
   const Scenario sc = LoadScenario(ScenarioPath(a), a.Values("--set"));
+  WarnOnce(sc);
   int w, h;
   ParseSize(a, 1600, 1000, &w, &h);
   std::vector<Telemetry> history;

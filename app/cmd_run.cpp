@@ -8,6 +8,7 @@
 #include "io/scenario_loader.h"
 #include "run/runner.h"
 #include "summary_json.h"
+#include "warnings.h"
 
 namespace lksim {
 namespace {
@@ -36,6 +37,7 @@ int CmdRun(const Args& args) {
   if (a.positionals().size() > 1) throw UsageError{"expected at most one scenario"};
   const std::string path = a.positionals().empty() ? DefaultScenarioPath() : a.positionals()[0];
   const Scenario sc = LoadScenario(path, a.Values("--set"));
+  WarnOnce(sc);
   const std::string csv_path = a.Value("--csv").value_or("out/" + sc.name + ".csv");
   const std::string summary_path = a.Value("--summary").value_or("out/" + sc.name + "_summary.json");
 
@@ -50,8 +52,9 @@ int CmdRun(const Args& args) {
   }
   csv.Commit();
   WriteFileAtomically(summary_path, SummaryToJson(sc, sum).dump(2) + "\n");
+  if (!sum.end_reason.empty()) std::cerr << "lksim: " << sc.source << ": " << sum.end_reason << "\n";
   if (!a.Has("--quiet"))
-    std::cout << "lksim: " << sc.name << ": " << sum.samples << " samples, " << sc.duration_s
+    std::cout << "lksim: " << sc.name << ": " << sum.samples << " samples, " << sum.duration_s
               << " s simulated -> " << csv_path << ", " << summary_path << "\n";
   return 0;
 }

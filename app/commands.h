@@ -17,6 +17,7 @@ int CmdRender(const Args& args);
 int CmdFigure(const Args& args);
 int CmdImgdiff(const Args& args);
 int CmdNcap(const Args& args);
+int CmdRoad(const Args& args);
 int RenderBench(const Args& args);  // lksim bench --render
 
 }  // namespace lksim

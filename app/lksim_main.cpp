@@ -21,6 +21,7 @@ commands:
   bench   measure the real-time factor of the shipped scenarios
   sweep   run a scenario over a grid of --set values, in parallel
   ncap    the Euro NCAP lane support grid (LKA, ELK road edge): JSON and a result sheet
+  road    an OpenDRIVE file as a map (PNG) and a listing (JSON)
   render  offscreen frames: a PNG at a time, an MP4, or a PNG sequence
   figure  a paper-style figure of a run (PNG)
   imgdiff compare two PNG images (visual regression checks)
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
     if (cmd == "figure") return lksim::CmdFigure(args);
     if (cmd == "imgdiff") return lksim::CmdImgdiff(args);
     if (cmd == "ncap") return lksim::CmdNcap(args);
+    if (cmd == "road") return lksim::CmdRoad(args);
     std::cerr << "lksim: error: unknown command '" << cmd << "' (see lksim --help)\n";
     return 2;
   } catch (const lksim::InputError& e) {

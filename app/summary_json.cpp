@@ -10,6 +10,7 @@ nlohmann::json SummaryToJson(const Scenario& sc, const Summary& s) {
   j["dt_s"] = sc.params.dt_s;
   j["samples"] = s.samples;
   j["steps"] = s.steps;
+  j["end_reason"] = s.end_reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.end_reason);
   j["max_abs_lateral_accel_mps2"] = s.max_abs_lateral_accel_mps2;
   j["max_abs_yaw_rate_radps"] = s.max_abs_yaw_rate_radps;
   j["max_abs_road_wheel_angle_rad"] = s.max_abs_road_wheel_angle_rad;
@@ -29,6 +30,7 @@ nlohmann::json SummaryToJson(const Scenario& sc, const Summary& s) {
   j["mode_switches"] = s.mode_switches;
   j["lk_activations"] = s.lk_activations;
   j["min_tlc_s"] = s.min_tlc_s;
+  j["min_edge_margin_m"] = s.min_edge_margin_m;
   j["max_abs_motor_voltage_in_standby_v"] = s.max_abs_motor_voltage_standby_v;
   j["lane_keep_while_driver_operating"] = s.lane_keep_while_operating;
   nlohmann::json ev = nlohmann::json::array();

@@ -4,7 +4,7 @@
 # ("assets/scenarios/paper_case1_straight.json").
 function(lksim_embed_assets out_cpp)
   file(GLOB_RECURSE asset_files RELATIVE ${CMAKE_SOURCE_DIR}
-       CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/assets/*.json ${CMAKE_SOURCE_DIR}/assets/*.tir
+       CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/assets/*.json ${CMAKE_SOURCE_DIR}/assets/*.tir ${CMAKE_SOURCE_DIR}/assets/*.xodr
        ${CMAKE_SOURCE_DIR}/assets/*.obj ${CMAKE_SOURCE_DIR}/assets/*.mtl ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
   list(SORT asset_files)
   set(abs_files "")

@@ -32,6 +32,8 @@ add_library(lksim_sim STATIC
   io/vehicle_loader.cpp
   io/eps_loader.cpp
   io/scenario_loader.cpp
+  io/opendrive_reader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
 target_include_directories(lksim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lksim_sim PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+find_package(pugixml REQUIRED)
+target_link_libraries(lksim_sim PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE pugixml::pugixml)

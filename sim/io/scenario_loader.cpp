@@ -6,6 +6,7 @@
 
 #include "io/input_error.h"
 #include "io/json_reader.h"
+#include "io/opendrive_reader.h"
 #include "io/text_source.h"
 #include "io/tir_reader.h"
 #include "io/eps_loader.h"
@@ -135,8 +136,42 @@ RoadSegment ReadSegment(const JsonReader& r) {
 
 // Segments chain end to start. A segment may state where it starts (x_m, y_m,
 // heading_deg); it must then be where the previous one ends, or it is a gap.
-Road ReadRoad(const JsonReader& road, const VehicleParams& v) {
-  const double car_width = std::max(v.track_front_m + v.tyre_front.WIDTH, v.track_rear_m + v.tyre_rear.WIDTH);
+double CarWidth(const VehicleParams& v) {
+  return std::max(v.track_front_m + v.tyre_front.WIDTH, v.track_rear_m + v.tyre_rear.WIDTH);
+}
+
+// A lane of an OpenDRIVE file: road.file, road_id, lane_id, start_s_m.
+Road ReadFileRoad(const JsonReader& road, const SourceText& src, const VehicleParams& v) {
+  for (const char* simple : {"segments", "lane_width_m", "left_edge", "right_edge", "road_edge_offset_m"})
+    if (road.Has(simple))
+      road.Fail(simple, "give either 'file' (an OpenDRIVE road) or the simple road's keys, not both");
+  const std::string file = ResolveRelative(src, road.String("file"));
+  std::shared_ptr<const RoadNetwork> net = LoadOpenDrive(file);
+  const Json& id = road.Has("road_id") ? road.Raw("road_id") : Json(net->roads.front().id);
+  if (!id.is_string() && !id.is_number_integer()) road.Fail("road_id", "expected a road id (a string)");
+  const std::string road_id = id.is_string() ? id.get<std::string>() : std::to_string(id.get<long long>());
+  const double lane = road.Number("lane_id", -1, Range::Closed(-100, 100));
+  if (lane != std::floor(lane) || lane == 0) road.Fail("lane_id", "expected a non-zero integer lane id (-1: the first lane right of the reference line)");
+  const double start_s = road.Number("start_s_m", 0.0, Range::Closed(0, 1e6));
+  try {
+    Road built(net, road_id, static_cast<int>(lane), start_s);
+    const double car = CarWidth(v);
+    if (built.lane_width_m() <= car)
+      road.Fail("lane_id", "lane " + std::to_string(static_cast<int>(lane)) + " is " + std::to_string(built.lane_width_m()) +
+                               " m wide where the car starts, not wider than the car (" + std::to_string(car) + " m)");
+    return built;
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const size_t colon = what.find(": ");
+    road.Fail(what.substr(0, colon), what.substr(colon + 2));
+  }
+}
+
+Road ReadRoad(const JsonReader& road, const SourceText& src, const VehicleParams& v) {
+  if (road.Has("file")) return ReadFileRoad(road, src, v);
+  for (const char* keyed : {"road_id", "lane_id", "start_s_m"})
+    if (road.Has(keyed)) road.Fail(keyed, "only for a road from a file (road.file)");
+  const double car_width = CarWidth(v);
   const double lane = road.Number("lane_width_m", 3.5, Range::Closed(0, 20));
   if (lane <= car_width)
     road.Fail("lane_width_m", "lane (" + std::to_string(lane) + " m) is not wider than the car (" +
@@ -265,7 +300,13 @@ Scenario ReadScenario(const Json& doc, const SourceText& src) {
 
   const JsonReader road = r.Object("road");
   p.friction = road.Number("friction", Range::Closed(0, 1.5));
-  p.road = ReadRoad(road, p.vehicle);
+  p.road = ReadRoad(road, src, p.vehicle);
+  if (!p.road.network().ignored.empty()) {
+    std::string w = p.road.network().file + ": reads past";
+    for (size_t i = 0; i < p.road.network().ignored.size(); ++i)
+      w.append(i ? ", " : " ").append(p.road.network().ignored[i]);
+    sc.warnings.push_back(w + " (see docs/opendrive.md)");
+  }
   road.Finish();
 
   // EPS parameters: the shipped column EPS unless the scenario names another.

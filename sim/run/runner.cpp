@@ -1,6 +1,7 @@
 #include "run/runner.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace lksim {
 namespace {
@@ -46,6 +47,12 @@ void Runner::StepUntil(double time_s, const std::function<void(const Telemetry&)
   }
 }
 
+std::string Runner::RoadEndMessage() const {
+  char t[32];
+  std::snprintf(t, sizeof t, "%.2f", state_.time_s);
+  return std::string("the road ends at t = ") + t + " s: " + params_.road.end_reason();
+}
+
 Summary RunScenario(const Scenario& sc, const TelemetrySink& sink, double dt_override_s) {
   Runner runner(sc, dt_override_s);
   Summary sum;
@@ -58,7 +65,13 @@ Summary RunScenario(const Scenario& sc, const TelemetrySink& sink, double dt_ove
   const long total_steps = std::lround(sc.duration_s / runner.params().dt_s);
   for (long k = 1; k <= total_steps; ++k) {
     runner.Step();
-    if (runner.AtOutputSample()) emit(runner.Observe());
+    const bool end = runner.AtRoadEnd();
+    if (runner.AtOutputSample() || end) emit(runner.Observe());
+    if (end) {
+      sum.end_reason = runner.RoadEndMessage();
+      sum.steps = k;
+      return sum;
+    }
   }
   sum.steps = total_steps;
   return sum;

@@ -41,6 +41,11 @@ class Runner {
   // True when the state just reached is an output sample.
   bool AtOutputSample() const { return state_.step_index % output_every_ == 0; }
   Telemetry Observe(const Inputs& in = {}) const { return lksim::Observe(params_, state_, in); }
+  // True once the car's CG has passed the end of a road that ends (a file's
+  // last road, or where its lane ends); the run must stop there.
+  bool AtRoadEnd() const { return params_.road.ends() && state_.station_m >= params_.road.length_m(); }
+  // "the road ends at t = 12.3 s: road '3' has no successor"
+  std::string RoadEndMessage() const;
 
   const State& state() const { return state_; }
   void Restore(const State& s) { state_ = s; }  // rewind, restart
@@ -57,7 +62,9 @@ class Runner {
 using TelemetrySink = std::function<void(const Telemetry&)>;
 
 // Runs a scenario from t = 0 to its duration through a Runner. The sink sees
-// the t = 0 sample first, then one every OutputEverySteps().
+// the t = 0 sample first, then one every OutputEverySteps(). At the end of a
+// road that ends, the run stops early (with the sample there) and the
+// summary's end_reason says why.
 Summary RunScenario(const Scenario& sc, const TelemetrySink& sink, double dt_override_s = 0);
 
 }  // namespace lksim

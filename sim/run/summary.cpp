@@ -21,6 +21,7 @@ void Summary::Add(const Telemetry& t) {
   max_abs_lateral_offset_m = std::max(max_abs_lateral_offset_m, std::fabs(t.lateral_offset_m));
   final_lateral_offset_m = t.lateral_offset_m;
   min_tlc_s = std::min(min_tlc_s, t.tlc_s);
+  min_edge_margin_m = std::min(min_edge_margin_m, t.min_edge_margin_m);
   if (last_time_s_ >= 0) time_in_mode_s[static_cast<int>(last_mode_)] += t.time_s - last_time_s_;
   if (last_time_s_ >= 0 && t.mode != last_mode_) {
     ++mode_switches;

@@ -14,6 +14,7 @@ struct Summary {
   double duration_s = 0;
   long samples = 0;
   long steps = 0;
+  std::string end_reason;  // empty when the run reached its duration
   double max_abs_lateral_accel_mps2 = 0;
   double max_abs_yaw_rate_radps = 0;
   double max_abs_road_wheel_angle_rad = 0;
@@ -32,6 +33,7 @@ struct Summary {
   double max_abs_motor_voltage_standby_v = 0;
   bool lane_keep_while_operating = false;  // must stay false: the driver always wins
   double min_tlc_s = 1e300;
+  double min_edge_margin_m = 1e300;  // the least edge_margin_m: negative once a wheel crossed a boundary
   struct Event {
     double time_s;
     std::string what;  // "mode assist", "departure", "back_in_lane"

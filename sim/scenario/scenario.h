@@ -3,6 +3,7 @@
 // Its file format is in docs/scenario-format.md.
 
 #include <string>
+#include <vector>
 
 #include "simulation.h"
 
@@ -19,6 +20,8 @@ struct Scenario {
   double initial_offset_m = 0;    // start this far left of the lane centre
   double initial_heading_rad = 0; // and turned this far left of the road
   Params params;
+  // What the files use that lksim reads past ("FILE: ignores objects, signals"), for one warning.
+  std::vector<std::string> warnings;
 
   // Output every N integration steps (output_rate_hz divides 1/dt_s).
   int OutputEverySteps() const;
