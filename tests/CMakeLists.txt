@@ -16,7 +16,8 @@ add_executable(lksim_tests
   test_soak.cpp
   test_control_blocks.cpp
   test_envelope.cpp
-  envelope.cpp)
+  envelope.cpp
+  test_opendrive.cpp)
 target_include_directories(lksim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lksim_tests PRIVATE lksim_app_common lksim_render lksim_gui_logic PkgConfig::OSMESA GTest::gtest GTest::gtest_main)
 target_compile_definitions(lksim_tests PRIVATE

@@ -193,8 +193,8 @@ void ReadGeometry(Reader& r, const pugi::xml_node& n, PlanGeometry* g) {
   g->length_m = r.Number(n, "length", true);
   if (g->length_m < 0) r.Fail(n, "negative length " + std::to_string(g->length_m));
   if (g->s_m < 0) r.Fail(n, "negative s");
-  if (std::fabs(g->x_m) > 1e8 || std::fabs(g->y_m) > 1e8 || g->length_m > 1e6 || std::fabs(g->heading_rad) > 1e3)
-    r.Fail(n, "x, y, hdg or length out of range (|x|, |y| < 1e8 m, length < 1000 km)");
+  if (std::fabs(g->x_m) > 1e8 || std::fabs(g->y_m) > 1e8 || g->length_m > 1e5 || std::fabs(g->heading_rad) > 1e3)
+    r.Fail(n, "x, y, hdg or length out of range (|x|, |y| < 1e8 m, length < 100 km)");
   pugi::xml_node shape;
   // Tools add their own children (userData, include): the shape is the one other element.
   for (const pugi::xml_node& c : n.children())
@@ -260,7 +260,7 @@ NetworkRoad ReadRoad(Reader& r, const pugi::xml_node& n) {
   road.junction = r.Text(n, "junction", false, "-1");
   road.length_m = r.Number(n, "length", true);
   if (!(road.length_m > 0)) r.Fail(n, "length must be positive, got " + std::to_string(road.length_m));
-  if (road.length_m > 1e6) r.Fail(n, "length beyond 1000 km");
+  if (road.length_m > 1e5) r.Fail(n, "length beyond 100 km");
   if (const pugi::xml_node link = n.child("link")) {
     ReadLink(r, link.child("predecessor"), &road.predecessor);
     ReadLink(r, link.child("successor"), &road.successor);
@@ -351,7 +351,11 @@ std::shared_ptr<const RoadNetwork> ParseOpenDrive(const std::string& text, const
   auto net = std::make_shared<RoadNetwork>();
   net->file = name;
   std::set<std::string> ids;
+  double total_m = 0;
   for (const pugi::xml_node& n : root.children("road")) {
+    // The budget bounds the tables built for spirals and cubics (1 per metre).
+    total_m += r.Number(n, "length", false);
+    if (total_m > 1e6) r.Fail(n, "the file's roads come to more than 1000 km");
     NetworkRoad road = ReadRoad(r, n);
     if (!ids.insert(road.id).second) r.Fail(n, "a second road with id '" + road.id + "'");
     net->roads.push_back(std::move(road));

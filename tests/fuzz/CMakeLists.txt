@@ -1,5 +1,5 @@
 # libFuzzer harnesses (clang): ./tools/test --fuzz builds and runs them.
-set(LKSIM_FUZZERS fuzz_scenario fuzz_tir fuzz_parameter_files fuzz_png fuzz_model fuzz_cli)
+set(LKSIM_FUZZERS fuzz_scenario fuzz_tir fuzz_parameter_files fuzz_png fuzz_model fuzz_cli fuzz_opendrive)
 foreach(f ${LKSIM_FUZZERS})
   add_executable(${f} ${f}.cpp)
   target_compile_options(${f} PRIVATE -fsanitize=fuzzer)
