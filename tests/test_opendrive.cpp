@@ -303,6 +303,24 @@ TEST(OpenDriveRoute, FileRoadRunsAsTheSameRoadAsSegments) {
   EXPECT_GT(tb.back().station_m, 100);  // the run reached well into the arc
 }
 
+TEST(OpenDriveRoute, ShippedCase2FileIsTheCase2Road) {
+  // assets/roads/paper_case2_curve.xodr is case 2's road with the reference
+  // line on the lane centre; its geometry starts were computed by the
+  // generator's own quadrature (to about 1e-10 m), so the runs agree to 1e-7
+  // in lateral quantities, not bit for bit.
+  std::vector<Telemetry> a, b;
+  RunScenario(LoadScenario("paper_case2_curve"), [&](const Telemetry& t) { a.push_back(t); });
+  RunScenario(LoadScenario("paper_case2_on_xodr"), [&](const Telemetry& t) { b.push_back(t); });
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    ASSERT_NEAR(a[i].lateral_offset_m, b[i].lateral_offset_m, 1e-7) << a[i].time_s;
+    ASSERT_NEAR(a[i].heading_error_rad, b[i].heading_error_rad, 1e-7) << a[i].time_s;
+    ASSERT_NEAR(a[i].road_wheel_angle_rad, b[i].road_wheel_angle_rad, 1e-7) << a[i].time_s;
+    ASSERT_NEAR(a[i].station_m, b[i].station_m, 1e-7) << a[i].time_s;
+    ASSERT_EQ(a[i].mode, b[i].mode) << a[i].time_s;
+  }
+}
+
 TEST(OpenDriveRoute, EdgeMarginMovesWithTheFilesLaneWidth) {
   // Lane keeping off, the car straight down a lane that narrows from 3.75 m
   // to 3.0 m with its left border fixed: the right margin shrinks by the 0.75 m.

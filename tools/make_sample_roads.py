@@ -256,10 +256,25 @@ def ncap_straight():
     write("ncap_straight.xodr", document("Euro NCAP lane support straight", [xml]))
 
 
+def paper_case2():
+    # Paper case 2's road (5 m straight, a clothoid to 80 m over 15 m, a
+    # 300 m arc), its reference line on the lane's centre (lane offset 1.75 m)
+    # so that it is the same road as the scenario's segments.
+    geoms = [{"kind": "line", "length": 5.0}, {"kind": "spiral", "length": 15.0, "curvStart": 0.0, "curvEnd": 1 / 80.0},
+             {"kind": "arc", "length": 300.0, "curvature": 1 / 80.0}]
+
+    def sections(length):
+        return [section(0, [lane(1, "shoulder", [(0, 0.5, 0, 0, 0)], None)], "solid",
+                        [lane(-1, "driving", [(0, W, 0, 0, 0)], "solid"), lane(-2, "shoulder", [(0, 0.5, 0, 0, 0)], None)])]
+    xml, L, _ = road("case2", "paper case 2 curve", geoms, (0.0, 0.0, 0.0), sections, offset=[(0, W / 2, 0, 0, 0)])
+    write("paper_case2_curve.xodr", document("paper case 2 curve", [xml]))
+
+
 if __name__ == "__main__":
     os.makedirs(OUT, exist_ok=True)
     every_geometry()
     widening()
     end = test_track()
     ncap_straight()
+    paper_case2()
     print("closure of the test track: %.2e m, %.2e rad" % (math.hypot(end[0], end[1]), math.remainder(end[2], 2 * math.pi)))
