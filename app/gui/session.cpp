@@ -51,6 +51,11 @@ void Session::StepPhysics() {
   }
   const State& s = runner_.state();
   if (runner_.AtOutputSample()) Record();
+  // A file's road ends: pause there and say why (R restarts).
+  if (runner_.AtRoadEnd()) {
+    halted_ = runner_.RoadEndMessage();
+    paused = true;
+  }
   const int per_rewind = std::max(1, static_cast<int>(std::lround(0.1 / dt)));
   if (s.step_index % per_rewind == 0) {
     rewind_.push_back(s);

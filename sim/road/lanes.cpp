@@ -7,9 +7,13 @@ namespace lksim {
 void CubicRecords::Eval(double s, double* value, double* slope, double* second) const {
   *value = *slope = *second = 0;
   if (records.empty()) return;
-  auto it = std::upper_bound(records.begin(), records.end(), s,
-                             [](double v, const Cubic& c) { return v < c.start_m; });
-  const Cubic& c = *(it == records.begin() ? it : it - 1);
+  const Cubic* pc = &records.front();
+  if (records.size() > 1) {
+    auto it = std::upper_bound(records.begin(), records.end(), s,
+                               [](double v, const Cubic& c) { return v < c.start_m; });
+    pc = &*(it == records.begin() ? it : it - 1);
+  }
+  const Cubic& c = *pc;
   const double ds = s - c.start_m;
   *value = c.a + ds * (c.b + ds * (c.c + ds * c.d));
   *slope = c.b + ds * (2 * c.c + 3 * c.d * ds);

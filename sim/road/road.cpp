@@ -256,7 +256,7 @@ RoadPose Road::ReferencePoseAt(double station) const {
   return p;
 }
 
-Road::LaneAt Road::KeptLane(double station) const {
+Road::LaneAt Road::KeptLane(double station, bool with_bounds) const {
   const double clamped = std::clamp(station, 0.0, length_m_);
   const RoutePiece& piece = PieceAt(clamped);
   const NetworkRoad& road = *piece.road;
@@ -273,13 +273,18 @@ Road::LaneAt Road::KeptLane(double station) const {
     s = std::clamp(s, lo, hi), sec = best;
   }
   const int lane = piece.lane_of_section[sec];
-  double ti, ti1, ti2, to, to1, to2;
-  road.BorderAt(sec, lane > 0 ? lane - 1 : lane + 1, s, &ti, &ti1, &ti2);
-  road.BorderAt(sec, lane, s, &to, &to1, &to2);
+  // The centre: the lane offset plus the mean of the lane's two borders.
+  double o, o1, o2, ti, ti1, ti2, to, to1, to2;
+  road.lane_offset.Eval(s, &o, &o1, &o2);
+  const LaneSection& ls = road.sections[sec];
+  ls.Border(lane > 0 ? lane - 1 : lane + 1, s - ls.s_m, &ti, &ti1, &ti2);
+  ls.Border(lane, s - ls.s_m, &to, &to1, &to2);
   LaneAt r;
-  r.centre_m = 0.5 * (ti + to), r.slope = 0.5 * (ti1 + to1), r.second_1pm = 0.5 * (ti2 + to2);
-  r.left_m = LaneSideT(road, sec, lane, s, +1);
-  r.right_m = LaneSideT(road, sec, lane, s, -1);
+  r.centre_m = o + 0.5 * (ti + to), r.slope = o1 + 0.5 * (ti1 + to1), r.second_1pm = o2 + 0.5 * (ti2 + to2);
+  if (with_bounds) {
+    r.left_m = LaneSideT(road, sec, lane, s, +1);
+    r.right_m = LaneSideT(road, sec, lane, s, -1);
+  }
   if (piece.reversed) {
     // The route's left is the road's right; s runs the other way.
     r.centre_m = -r.centre_m, r.second_1pm = -r.second_1pm;
@@ -290,19 +295,19 @@ Road::LaneAt Road::KeptLane(double station) const {
 }
 
 LaneBoundaries Road::BoundariesAt(double station) const {
-  const LaneAt l = KeptLane(station);
+  const LaneAt l = KeptLane(station, true);
   return {l.left_m - l.centre_m, l.right_m - l.centre_m};
 }
 
 RoadPose Road::PoseAt(double station) const {
   const RoadPose ref = ReferencePoseAt(station);
-  const LaneAt l = KeptLane(station);
+  const LaneAt l = KeptLane(station, false);
   RoadPose p;
   p.x_m = ref.x_m - l.centre_m * std::sin(ref.heading_rad);
   p.y_m = ref.y_m + l.centre_m * std::cos(ref.heading_rad);
   // The offset curve's tangent is (1 - k t) T + t' N.
   const double stretch = 1.0 - ref.curvature_1pm * l.centre_m;
-  p.heading_rad = ref.heading_rad + std::atan2(l.slope, stretch);
+  p.heading_rad = l.slope == 0 ? ref.heading_rad : ref.heading_rad + std::atan2(l.slope, stretch);
   p.curvature_1pm = ref.curvature_1pm / stretch + l.second_1pm;
   return p;
 }
@@ -331,11 +336,11 @@ RoadPoint Road::Project(double x, double y, double hint) const {
     p = ReferencePoseAt(s);
     if (std::fabs(step) < 1e-10) break;
   }
-  const LaneAt l = KeptLane(s);
+  const LaneAt l = KeptLane(s, false);
   const double stretch = 1.0 - p.curvature_1pm * l.centre_m;
   RoadPoint r;
   r.station_m = s;
-  r.heading_rad = p.heading_rad + std::atan2(l.slope, stretch);
+  r.heading_rad = l.slope == 0 ? p.heading_rad : p.heading_rad + std::atan2(l.slope, stretch);
   r.curvature_1pm = p.curvature_1pm / stretch + l.second_1pm;
   r.lateral_offset_m = -(x - p.x_m) * std::sin(p.heading_rad) + (y - p.y_m) * std::cos(p.heading_rad) - l.centre_m;
   return r;

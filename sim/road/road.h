@@ -110,12 +110,12 @@ class Road {
 
  private:
   // The kept lane at a station, in the route frame: its centre's offset from
-  // the reference line with two derivatives in s, and its boundaries.
+  // the reference line with two derivatives in s, and (with_bounds) its boundaries.
   struct LaneAt {
     double centre_m = 0, slope = 0, second_1pm = 0;
     double left_m = 0, right_m = 0;
   };
-  LaneAt KeptLane(double station_m) const;
+  LaneAt KeptLane(double station_m, bool with_bounds) const;
   void BuildRoute(const NetworkRoad* first, int lane_id, double start_s_m);
   std::shared_ptr<const RoadNetwork> network_;
   std::vector<RoutePiece> route_;
