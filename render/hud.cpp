@@ -147,12 +147,22 @@ void DrawFigure(const Params& p, const std::vector<Telemetry>& h, int width, int
   }
   // Trajectory: lateral offset of the centroid against station, between the
   // lane boundaries (the paper's Figs. 10, 12, 13, 15).
+  // The boundaries as the road has them at each station (widths may vary).
   const float half = static_cast<float>(p.road.lane_width_m() / 2);
   PlotSpec traj{"centroid trajectory (lane frame)", "station [m]", "offset m", static_cast<float>(h.front().station_m),
                 static_cast<float>(h.back().station_m), -half * 1.6f, half * 1.6f,
                 {Series(h, 0, [](T t) { return t.lateral_offset_m; }, 1, kBlue, "centroid")},
-                {{half, IM_COL32(240, 240, 240, 255)}, {-half, IM_COL32(240, 240, 240, 255)}, {0, kGrey}}, {}};
-  for (size_t i = 0; i < h.size(); ++i) traj.series[0].x[i] = static_cast<float>(h[i].station_m);
+                {{0, kGrey}}, {}};
+  PlotSeries left{{}, {}, IM_COL32(240, 240, 240, 255), ""}, right = left;
+  for (size_t i = 0; i < h.size(); ++i) {
+    const float st = static_cast<float>(h[i].station_m);
+    const LaneBoundaries b = p.road.BoundariesAt(h[i].station_m);
+    traj.series[0].x[i] = st;
+    left.x.push_back(st), left.y.push_back(static_cast<float>(b.left_m));
+    right.x.push_back(st), right.y.push_back(static_cast<float>(b.right_m));
+  }
+  traj.series.push_back(left);
+  traj.series.push_back(right);
   if (traj.x_max <= traj.x_min) traj.x_max = traj.x_min + 1;
   DrawPlot(dl, ImVec2(left_w + gap, top), ImVec2(static_cast<float>(width) - gap, static_cast<float>(height) - gap), traj, fs);
   // Legend of the mode band, right-aligned on the title line.
