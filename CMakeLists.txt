@@ -4,6 +4,8 @@ project(lksim VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The static libraries also go into shared modules (lksim_gfx.so, the Python module).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -33,6 +35,11 @@ include(cmake/EmbedAssets.cmake)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(app)
+# The Python module (docs/python.md); not in the sanitizer and fuzz builds,
+# whose runtimes a stock interpreter does not load.
+if(NOT LKSIM_SANITIZE AND NOT LKSIM_FUZZ)
+  add_subdirectory(python)
+endif()
 
 enable_testing()
 if(LKSIM_FUZZ)

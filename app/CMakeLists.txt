@@ -5,20 +5,33 @@ add_library(lksim_app_common STATIC
   cli_args.cpp
   csv_writer.cpp
   summary_json.cpp
-  warnings.cpp)
+  warnings.cpp
+  progress.cpp
+  gfx_loader.cpp)
 target_include_directories(lksim_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lksim_app_common PUBLIC lksim_sim)
+target_link_libraries(lksim_app_common PUBLIC lksim_sim lksim_scene ${CMAKE_DL_LIBS})
 
 if(LKSIM_FUZZ)
   return()  # the fuzz build needs only the helper library above
 endif()
 
-# The headless binary links OSMesa and never libGL (architecture.md).
+# The headless binary maps no GL library at all: what renders (OSMesa, the
+# renderer, assimp) is the module lksim_gfx.so, loaded by the commands that
+# draw (gfx_api.h), never libGL (architecture.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(lksim lksim_main.cpp cmd_run.cpp cmd_tyre.cpp cmd_bench.cpp cmd_sweep.cpp
-  cmd_render.cpp cmd_imgdiff.cpp cmd_ncap.cpp cmd_road.cpp osmesa_context.cpp video_writer.cpp progress.cpp)
-target_link_libraries(lksim PRIVATE lksim_app_common lksim_render PkgConfig::OSMESA Threads::Threads)
+  cmd_imgdiff.cpp cmd_ncap.cpp cmd_road.cpp)
+target_link_libraries(lksim PRIVATE lksim_app_common Threads::Threads)
+add_library(lksim_gfx MODULE gfx_module.cpp cmd_render.cpp osmesa_context.cpp video_writer.cpp)
+target_link_libraries(lksim_gfx PRIVATE lksim_app_common lksim_render PkgConfig::OSMESA Threads::Threads)
+# Its own copies of the core bind to themselves, whoever loads it.
+target_link_options(lksim_gfx PRIVATE -Wl,-Bsymbolic)
+set_target_properties(lksim_gfx PROPERTIES PREFIX "" OUTPUT_NAME lksim_gfx
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_dependencies(lksim lksim_gfx)
+install(TARGETS lksim RUNTIME DESTINATION bin)
+install(TARGETS lksim_gfx LIBRARY DESTINATION lib/lksim)
 
 # The window app: GLFW + libGL, never OSMesa. Its session and panels are a
 # library of their own, so the tests can run the panel logic headless.

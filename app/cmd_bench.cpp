@@ -7,6 +7,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "gfx_loader.h"
 #include "io/scenario_loader.h"
 #include "io/text_source.h"
 #include "run/runner.h"
@@ -55,7 +56,7 @@ int CmdBench(const Args& args) {
     std::cout << kHelp;
     return 0;
   }
-  if (a.Has("--render")) return RenderBench(args);
+  if (a.Has("--render")) return Gfx().render_bench(args);
   const long repeat = a.Integer("--repeat", 5);
   if (repeat < 1 || repeat > 1000) throw UsageError{"--repeat must be 1..1000"};
   std::vector<std::string> paths = a.positionals();

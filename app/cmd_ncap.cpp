@@ -9,9 +9,8 @@
 #include "atomic_file.h"
 #include "cli_args.h"
 #include "commands.h"
-#include "offscreen.h"
+#include "gfx_loader.h"
 #include "progress.h"
-#include "render/ncap_sheet.h"
 #include "run/ncap.h"
 #include "run/runner.h"
 
@@ -99,13 +98,7 @@ int CmdNcap(const Args& args) {
   WriteFileAtomically(*a.Value("--json"), rows.dump(2) + "\n");
   if (a.Has("--png")) {
     const Scenario sc = NcapScenario(grid.front(), base, a.Values("--set"));
-    Offscreen gl(sc.params, w, h);
-    gl.renderer->Resize(w, h);
-    gl.renderer->BindFramebuffer();
-    gl.ui->BeginFrame(w, h);
-    DrawNcapSheet(results, w, h, "Euro NCAP lane support: " + base);
-    gl.ui->EndFrame();
-    WriteFileAtomically(*a.Value("--png"), EncodePng(Checked(gl.renderer->ReadPixels())));
+    Gfx().ncap_sheet_png(results, sc.params, w, h, "Euro NCAP lane support: " + base, *a.Value("--png"));
   }
   std::cout << "lksim: ncap: " << grid.size() - failed << " of " << grid.size() << " tests pass -> "
             << *a.Value("--json") << (a.Has("--png") ? ", " + *a.Value("--png") : "") << "\n";

@@ -7,8 +7,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "io/opendrive_reader.h"
-#include "offscreen.h"
-#include "render/road_map.h"
+#include "gfx_loader.h"
 
 namespace lksim {
 namespace {
@@ -99,13 +98,7 @@ int CmdRoad(const Args& args) {
   }
   if (a.Has("--json")) std::cout << NetworkJson(*net).dump(2) << "\n";
   if (const auto png = a.Value("--png")) {
-    Offscreen gl(Params{}, w, h);
-    gl.renderer->Resize(w, h);
-    gl.renderer->BindFramebuffer();
-    gl.ui->BeginFrame(w, h);
-    DrawRoadMap(*net, w, h, net->file);
-    gl.ui->EndFrame();
-    WriteFileAtomically(*png, EncodePng(Checked(gl.renderer->ReadPixels())));
+    Gfx().road_map_png(*net, w, h, net->file, *png);
   }
   if (!a.Has("--json")) {
     double total = 0;

@@ -13,6 +13,7 @@ int CmdTyre(const Args& args);
 int CmdBench(const Args& args);
 int CmdList(const Args& args);
 int CmdSweep(const Args& args);
+// In the render module (gfx_api.h); the CLI reaches them through Gfx().
 int CmdRender(const Args& args);
 int CmdFigure(const Args& args);
 int CmdImgdiff(const Args& args);

@@ -6,6 +6,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "gfx_loader.h"
 #include "io/input_error.h"
 #include "run/runner.h"
 
@@ -52,8 +53,8 @@ int main(int argc, char** argv) {
     if (cmd == "bench") return lksim::CmdBench(args);
     if (cmd == "list") return lksim::CmdList(args);
     if (cmd == "sweep") return lksim::CmdSweep(args);
-    if (cmd == "render") return lksim::CmdRender(args);
-    if (cmd == "figure") return lksim::CmdFigure(args);
+    if (cmd == "render") return lksim::Gfx().render(args);
+    if (cmd == "figure") return lksim::Gfx().figure(args);
     if (cmd == "imgdiff") return lksim::CmdImgdiff(args);
     if (cmd == "ncap") return lksim::CmdNcap(args);
     if (cmd == "road") return lksim::CmdRoad(args);

@@ -26,7 +26,8 @@ nlohmann::json SummaryToJson(const Scenario& sc, const Summary& s) {
   j["final_lateral_offset_m"] = s.final_lateral_offset_m;
   j["time_in_mode_s"] = {{"assist", s.time_in_mode_s[static_cast<int>(Mode::kAssist)]},
                          {"standby", s.time_in_mode_s[static_cast<int>(Mode::kStandby)]},
-                         {"lane_keep", s.time_in_mode_s[static_cast<int>(Mode::kLaneKeep)]}};
+                         {"lane_keep", s.time_in_mode_s[static_cast<int>(Mode::kLaneKeep)]},
+                         {"external", s.time_in_mode_s[static_cast<int>(Mode::kExternal)]}};
   j["mode_switches"] = s.mode_switches;
   j["lk_activations"] = s.lk_activations;
   j["min_tlc_s"] = s.min_tlc_s;

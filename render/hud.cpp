@@ -22,6 +22,7 @@ ImU32 ModeColor(Mode m, int alpha) {
     case Mode::kAssist: return IM_COL32(70, 110, 255, alpha);
     case Mode::kLaneKeep: return IM_COL32(60, 200, 90, alpha);
     case Mode::kStandby: return IM_COL32(120, 120, 120, alpha / 2);
+    case Mode::kExternal: return IM_COL32(230, 140, 40, alpha);
   }
   return 0;
 }

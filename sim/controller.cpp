@@ -71,9 +71,18 @@ double AssistVoltage(const Params& p, State& s, double torsion_bar_nm, double dt
                          e.supply_voltage_v, s.current_error_integral_as, ff);
 }
 
-void Control(const Params& p, const TickInputs& in, Mode decided, double dt, State& s) {
+void Control(const Params& p, const TickInputs& in, Mode decided, double dt, State& s, const Inputs& ext) {
   LaneKeepingState& lk = s.lane_keeping;
   const Mode previous = s.mode;
+  // A controller of the caller's own drives the motor in place of lane
+  // keeping, through the same supply clamp (and the motor's current limit).
+  if (ext.override_motor_voltage && decided != Mode::kAssist) {
+    lk.release_left_s = 0;
+    s.mode = Mode::kExternal;
+    s.motor_voltage_v = std::clamp(ext.motor_voltage_v, -p.eps.supply_voltage_v, p.eps.supply_voltage_v);
+    s.target_steering_wheel_angle_rad = in.command_angle_rad;
+    return;
+  }
   Mode next = decided;
   // Letting go: lane_keep continues while the voltage ramps to 0, so the
   // torsion bar gets no torque step; a new need for lane keeping, or the
@@ -121,13 +130,13 @@ void Control(const Params& p, const TickInputs& in, Mode decided, double dt, Sta
 
 }  // namespace
 
-void ControllerTick(const Params& p, State& s) {
+void ControllerTick(const Params& p, State& s, const Inputs& ext) {
   const double dt = p.control_period_s();
   const double delta = RoadWheelAngle(p, s, {}, s.time_s);
   if (p.steering == SteeringInput::kDriverTorque) {
     TickInputs in = SenseAtTick(p, s);
     DetectAndPredict(p, dt, s, in);
-    Control(p, in, Decide(p, in, s), dt, s);
+    Control(p, in, Decide(p, in, s), dt, s, ext);
   } else {
     // Open loop, nothing here reads the road: TLC and LDW are evaluated for
     // the output samples only (Observe), which keeps the plant cheap; the

@@ -6,7 +6,9 @@
 //                     on the road, its wheel edges against the lane);
 //   DetectAndPredict  the driver's torque estimated from the sensors, the
 //                     hands-on detector on it, TLC and the LDW warning;
-//   Decide            the coordinator: assist | lane_keep | standby;
+//   Decide            the coordinator: assist | lane_keep | standby, or
+//                     external when the caller gives the motor voltage and
+//                     the driver is not steering (the driver still wins);
 //   Control           the boost curve and current loop (assist), lane
 //                     keeping's target and angle loop (lane_keep, including
 //                     its ramp when letting go), or nothing (standby):
@@ -16,6 +18,7 @@
 
 namespace lksim {
 
-void ControllerTick(const Params& p, State& s);
+// `in.override_motor_voltage`: the caller's voltage replaces lane keeping.
+void ControllerTick(const Params& p, State& s, const Inputs& in = {});
 
 }  // namespace lksim

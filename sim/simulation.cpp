@@ -43,7 +43,7 @@ State InitialState(const Params& p, double initial_speed_mps) {
 void Step(const Params& p, State& s, const Inputs& in) {
   const double t = static_cast<double>(s.step_index) * p.dt_s;
   s.time_s = t;
-  if (s.step_index % p.control_every_steps == 0) ControllerTick(p, s);
+  if (s.step_index % p.control_every_steps == 0) ControllerTick(p, s, in);
   const double t_mid = t + 0.5 * p.dt_s;
   if (p.steering == SteeringInput::kDriverTorque) {
     IntegrateCoupled(p, s, DriverTorque(p, in, t_mid));

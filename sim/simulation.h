@@ -85,6 +85,10 @@ struct Inputs {
   double road_wheel_angle_rad = 0;
   bool override_driver_torque = false;
   double driver_torque_nm = 0;
+  // The motor voltage from the caller's controller (mode external), V; held
+  // from the controller tick that reads it. Ignored while the driver steers.
+  bool override_motor_voltage = false;
+  double motor_voltage_v = 0;
 };
 
 // What a state shows, for logs, plots and the renderer.

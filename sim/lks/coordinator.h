@@ -10,13 +10,16 @@
 
 namespace lksim {
 
-enum class Mode { kStandby = 0, kAssist = 1, kLaneKeep = 2 };
+// kExternal: the motor voltage comes from the caller (Python's
+// Simulation.step(motor_voltage_v=...)) in place of lane keeping.
+enum class Mode { kStandby = 0, kAssist = 1, kLaneKeep = 2, kExternal = 3 };
 
 inline const char* ModeName(Mode m) {
   switch (m) {
     case Mode::kAssist: return "assist";
     case Mode::kLaneKeep: return "lane_keep";
     case Mode::kStandby: return "standby";
+    case Mode::kExternal: return "external";
   }
   return "standby";
 }

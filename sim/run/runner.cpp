@@ -41,7 +41,7 @@ void Runner::Step(const Inputs& in) {
 }
 
 void Runner::StepUntil(double time_s, const std::function<void(const Telemetry&)>& sink) {
-  while (state_.time_s < time_s - 1e-9) {
+  while (state_.time_s < time_s - 1e-9 && !AtRoadEnd()) {
     Step();
     if (sink && AtOutputSample()) sink(Observe());
   }

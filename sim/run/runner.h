@@ -36,7 +36,8 @@ class Runner {
   // One integration step. Throws NumericalError (and keeps the previous
   // state) if the new state is not finite.
   void Step(const Inputs& in = {});
-  // Steps until time_s (within rounding); the sink sees each output sample.
+  // Steps until time_s (within rounding), or the end of a road that ends;
+  // the sink sees each output sample.
   void StepUntil(double time_s, const std::function<void(const Telemetry&)>& sink = nullptr);
   // True when the state just reached is an output sample.
   bool AtOutputSample() const { return state_.step_index % output_every_ == 0; }

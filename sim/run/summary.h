@@ -27,7 +27,7 @@ struct Summary {
   std::optional<double> first_departure_time_s;
   double max_abs_lateral_offset_m = 0;
   double final_lateral_offset_m = 0;
-  std::array<double, 3> time_in_mode_s{};  // indexed by Mode
+  std::array<double, 4> time_in_mode_s{};  // indexed by Mode
   int mode_switches = 0;
   int lk_activations = 0;
   double max_abs_motor_voltage_standby_v = 0;

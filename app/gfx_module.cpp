@@ -1,0 +1,64 @@
+// lksim_gfx.so: the rendering half of lksim behind one C entry point
+// (gfx_api.h). Everything that maps OSMesa and LLVM lives on this side.
+#include <GL/gl.h>
+
+#include "atomic_file.h"
+#include "gfx_api.h"
+#include "offscreen.h"
+#include "render/frame.h"
+#include "render/ncap_sheet.h"
+#include "render/road_map.h"
+#include "run/runner.h"
+
+namespace lksim {
+namespace {
+
+void NcapSheetPng(const std::vector<NcapResult>& results, const Params& p, int w, int h, const std::string& title,
+                  const std::string& path) {
+  Offscreen gl(p, w, h);
+  gl.renderer->Resize(w, h);
+  gl.renderer->BindFramebuffer();
+  gl.ui->BeginFrame(w, h);
+  DrawNcapSheet(results, w, h, title);
+  gl.ui->EndFrame();
+  WriteFileAtomically(path, EncodePng(Checked(gl.renderer->ReadPixels())));
+}
+
+void RoadMapPng(const RoadNetwork& net, int w, int h, const std::string& title, const std::string& path) {
+  Offscreen gl(Params{}, w, h);
+  gl.renderer->Resize(w, h);
+  gl.renderer->BindFramebuffer();
+  gl.ui->BeginFrame(w, h);
+  DrawRoadMap(net, w, h, title);
+  gl.ui->EndFrame();
+  WriteFileAtomically(path, EncodePng(Checked(gl.renderer->ReadPixels())));
+}
+
+// The frame `lksim render --png --at` draws, as RGB bytes.
+void FrameRgb(const Scenario& sc, double at_s, const std::string& camera, int w, int h, bool hud,
+              std::vector<std::uint8_t>* rgb) {
+  FrameInput fi;
+  fi.params = &sc.params;
+  fi.hud = hud;
+  fi.camera.width_px = w, fi.camera.height_px = h;
+  fi.camera.kind = camera == "top" ? CameraKind::kTop : camera == "orbit" ? CameraKind::kOrbit : CameraKind::kChase;
+  Offscreen gl(sc.params, w, h);
+  Runner runner(sc);
+  std::vector<Telemetry> history{runner.Observe()};
+  runner.StepUntil(at_s, [&](const Telemetry& t) { history.push_back(t); });
+  if (std::fabs(history.back().time_s - runner.state().time_s) > 1e-9) history.push_back(runner.Observe());
+  fi.history = &history;
+  fi.trail = TrailOf(history);
+  ComposeFrame(*gl.renderer, *gl.ui, fi);
+  const Image img = Checked(gl.renderer->ReadPixels());
+  rgb->resize(static_cast<size_t>(w) * h * 3);
+  for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i)
+    for (int c = 0; c < 3; ++c) (*rgb)[3 * i + c] = img.rgba[4 * i + c];
+}
+
+const GfxApi kApi = {kGfxApiVersion, CmdRender, CmdFigure, RenderBench, NcapSheetPng, RoadMapPng, FrameRgb};
+
+}  // namespace
+}  // namespace lksim
+
+extern "C" __attribute__((visibility("default"))) const lksim::GfxApi* lksim_gfx_api() { return &lksim::kApi; }

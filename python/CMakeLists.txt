@@ -1,0 +1,29 @@
+# The Python package: lksim/ (pure Python) and its extension lksim._core
+# (pybind11), assembled in build/python/ so that PYTHONPATH=build/python
+# finds it. The render module sits beside the extension (a symlink here, a
+# copy when installed), where gfx_loader.cpp looks for it.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, the one python3-dev matches
+endif()
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 REQUIRED CONFIG)
+
+set(pkg ${CMAKE_BINARY_DIR}/python/lksim)
+pybind11_add_module(lksim_python MODULE src/module.cpp)
+target_link_libraries(lksim_python PRIVATE lksim_app_common)
+set_target_properties(lksim_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${pkg})
+add_dependencies(lksim_python lksim_gfx)
+file(GLOB py_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lksim/*.py)
+add_custom_command(TARGET lksim_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${py_sources} ${pkg}/
+  COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:lksim_gfx> ${pkg}/lksim_gfx.so
+  DEPENDS ${py_sources})
+# Rebuild the package folder when a .py file changes.
+add_custom_target(lksim_python_sources ALL DEPENDS ${py_sources}
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${py_sources} ${pkg}/)
+
+set(LKSIM_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "where cmake --install puts the lksim package")
+install(TARGETS lksim_python LIBRARY DESTINATION ${LKSIM_PYTHON_INSTALL_DIR}/lksim)
+install(FILES ${py_sources} DESTINATION ${LKSIM_PYTHON_INSTALL_DIR}/lksim)
+install(TARGETS lksim_gfx LIBRARY DESTINATION ${LKSIM_PYTHON_INSTALL_DIR}/lksim)
