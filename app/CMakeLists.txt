@@ -23,6 +23,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(lksim lksim_main.cpp cmd_run.cpp cmd_tyre.cpp cmd_bench.cpp cmd_sweep.cpp
   cmd_imgdiff.cpp cmd_ncap.cpp cmd_road.cpp)
 target_link_libraries(lksim PRIVATE lksim_app_common Threads::Threads)
+target_compile_definitions(lksim PRIVATE LKSIM_VERSION="${PROJECT_VERSION}")
 add_library(lksim_gfx MODULE gfx_module.cpp cmd_render.cpp osmesa_context.cpp video_writer.cpp)
 target_link_libraries(lksim_gfx PRIVATE lksim_app_common lksim_render PkgConfig::OSMESA Threads::Threads)
 # Its own copies of the core bind to themselves, whoever loads it.

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -107,9 +108,17 @@ int CmdList(const Args& args) {
     std::cout << "usage: lksim list\n\nPrints the shipped scenarios, one per line: name and description.\n";
     return 0;
   }
+  // The name and description only: no vehicle or tyre is loaded to list them.
   for (const auto& path : EmbeddedScenarioPaths()) {
-    const Scenario sc = LoadScenario(path);
-    std::cout << sc.name << "\t" << sc.description << "\n";
+    const SourceText src = ReadSource(path);
+    const nlohmann::json doc = nlohmann::json::parse(src.text, nullptr, false);
+    const std::string stem = std::filesystem::path(path).stem().string();
+    std::string name = stem, description;
+    if (doc.is_object()) {
+      if (doc.contains("name") && doc["name"].is_string()) name = doc["name"].get<std::string>();
+      if (doc.contains("description") && doc["description"].is_string()) description = doc["description"].get<std::string>();
+    }
+    std::cout << name << "\t" << description << "\n";
   }
   return 0;
 }

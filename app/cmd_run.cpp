@@ -1,5 +1,6 @@
 // `lksim run`: one scenario to a CSV trace and a JSON summary.
 #include <iostream>
+#include <memory>
 
 #include "atomic_file.h"
 #include "cli_args.h"
@@ -16,7 +17,8 @@ namespace {
 const char* kHelp = R"(usage: lksim run [SCENARIO.json] [--set PATH=VALUE]... [--csv FILE] [--summary FILE] [--quiet]
 
 Runs a scenario (default: the shipped paper_case1_straight) and writes
-  --csv FILE       the trace, one row per output sample (default out/NAME.csv)
+  --csv FILE       the trace, one row per output sample (default out/NAME.csv,
+                   but none when only --summary is given)
   --summary FILE   the JSON summary (default out/NAME_summary.json)
   --set PATH=VALUE override a scenario value by its JSON path, for example
                    --set vehicle.speed_kmh=40 --set road.friction=0.5
@@ -41,21 +43,28 @@ int CmdRun(const Args& args) {
   const std::string csv_path = a.Value("--csv").value_or("out/" + sc.name + ".csv");
   const std::string summary_path = a.Value("--summary").value_or("out/" + sc.name + "_summary.json");
 
-  AtomicFile csv(csv_path);
-  WriteCsvHeader(csv.stream());
+  // --summary alone: the summary only (batch runs skip the trace).
+  const bool want_csv = a.Has("--csv") || !a.Has("--summary");
+  std::unique_ptr<AtomicFile> csv;
+  if (want_csv) {
+    csv = std::make_unique<AtomicFile>(csv_path);
+    WriteCsvHeader(csv->stream());
+  }
   Summary sum;
   try {
-    sum = RunScenario(sc, [&](const Telemetry& t) { WriteCsvRow(csv.stream(), t); });
+    sum = RunScenario(sc, [&](const Telemetry& t) {
+      if (csv) WriteCsvRow(csv->stream(), t);
+    });
   } catch (const NumericalError& e) {
     std::cerr << "lksim: error: " << sc.source << ": " << e.what() << " (no output written)\n";
     return 3;
   }
-  csv.Commit();
+  if (csv) csv->Commit();
   WriteFileAtomically(summary_path, SummaryToJson(sc, sum).dump(2) + "\n");
   if (!sum.end_reason.empty()) std::cerr << "lksim: " << sc.source << ": " << sum.end_reason << "\n";
   if (!a.Has("--quiet"))
     std::cout << "lksim: " << sc.name << ": " << sum.samples << " samples, " << sum.duration_s
-              << " s simulated -> " << csv_path << ", " << summary_path << "\n";
+              << " s simulated -> " << (csv ? csv_path + ", " : "") << summary_path << "\n";
   return 0;
 }
 

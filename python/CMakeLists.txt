@@ -9,6 +9,7 @@ find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 REQUIRED CONFIG)
 
+set(LKSIM_PYTHON ${Python3_EXECUTABLE} CACHE INTERNAL "the interpreter the module is built for")
 set(pkg ${CMAKE_BINARY_DIR}/python/lksim)
 pybind11_add_module(lksim_python MODULE src/module.cpp)
 target_link_libraries(lksim_python PRIVATE lksim_app_common)

@@ -24,7 +24,7 @@ target_compile_definitions(lksim_tests PRIVATE
   LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   LKSIM_BUILD_DIR="${CMAKE_BINARY_DIR}"
   LKSIM_BINARY="$<TARGET_FILE:lksim>")
-add_dependencies(lksim_tests lksim)
+add_dependencies(lksim_tests lksim lksim_gfx)
 gtest_discover_tests(lksim_tests DISCOVERY_TIMEOUT 60)
 
 # The window app under Xvfb with real X input events (tests/gui_smoke.sh).
@@ -35,3 +35,22 @@ set_tests_properties(GuiSmoke.RealWindowUnderXvfb PROPERTIES TIMEOUT 120)
 # A 10-minute render counted frame by frame (label "long": skipped under sanitizers).
 add_test(NAME LongRender.TenMinutesOfVideo COMMAND ${CMAKE_SOURCE_DIR}/tests/long_render.sh $<TARGET_FILE:lksim>)
 set_tests_properties(LongRender.TenMinutesOfVideo PROPERTIES TIMEOUT 600 LABELS long)
+
+# The Python module (tests/python, pytest) and the teaching notebook, on the
+# interpreter the module was built for.
+if(TARGET lksim_python)
+  set(py_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "LKSIM_BINARY=$<TARGET_FILE:lksim>"
+             "LKSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR}" "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg")
+  foreach(t core sweep)
+    add_test(NAME Python.${t} COMMAND ${LKSIM_PYTHON} -m pytest -q -p no:cacheprovider
+             ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${t}.py WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(Python.${t} PROPERTIES ENVIRONMENT "${py_env}" TIMEOUT 300)
+  endforeach()
+  add_test(NAME Python.NotebookExecutes
+           COMMAND ${LKSIM_PYTHON} -m jupyter nbconvert --to notebook --execute --ExecutePreprocessor.timeout=600
+                   --output-dir ${CMAKE_BINARY_DIR}/notebook_out ${CMAKE_SOURCE_DIR}/docs/notebooks/vehicle_dynamics.ipynb
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # Its own inline backend (no MPLBACKEND), as a notebook user has it.
+  set_tests_properties(Python.NotebookExecutes PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
+endif()

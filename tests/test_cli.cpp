@@ -409,3 +409,43 @@ TEST(BadInput, SetPathWithNulByteIsAnInputError) {
 
 }  // namespace
 }  // namespace lksim
+
+namespace lksim {
+namespace {
+
+// The libraries a command initialises, from the dynamic loader's own trace
+// (LD_DEBUG=libs: one "calling init:" line per library, dlopen'ed ones too).
+std::string LoadedLibraries(const std::string& args) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  test::RunCommand("cd " + dir + " && LD_DEBUG=libs LD_DEBUG_OUTPUT=" + dir + "/trace " + test::Lksim() + " " + args, &out);
+  std::string libs;
+  for (const auto& f : fs::directory_iterator(dir)) {
+    if (f.path().filename().string().rfind("trace", 0) != 0) continue;
+    const std::string trace = ReadFile(f.path().string());
+    for (size_t at = trace.find("calling init: "); at != std::string::npos; at = trace.find("calling init: ", at + 1))
+      libs += trace.substr(at + 14, trace.find('\n', at) - at - 14) + "\n";
+  }
+  return libs;
+}
+
+TEST(Cli, SimulationCommandsMapNoGlLibrary) {
+  const char* kGl[] = {"OSMesa", "LLVM", "assimp", "libGL", "lksim_gfx"};
+  const std::string tir = LKSIM_SOURCE_DIR "/assets/tyres/pacejka2006_205_60R15.tir";
+  for (const std::string& args : {std::string("--version"), std::string("list"),
+                                  std::string("run paper_case1_straight --summary s.json"),
+                                  "tyre " + tir + " --fz 4000 --alpha-deg 2",
+                                  std::string("sweep paper_case1_straight --vary vehicle.speed_kmh=10,20 --csv s.csv"),
+                                  std::string("bench paper_case1_straight --repeat 1"),
+                                  std::string("road " LKSIM_SOURCE_DIR "/assets/roads/ncap_straight.xodr --json")}) {
+    const std::string libs = LoadedLibraries(args);
+    EXPECT_NE(libs.find("libstdc++"), std::string::npos) << args << ": the trace is empty:\n" << libs;
+    for (const char* gl : kGl) EXPECT_EQ(libs.find(gl), std::string::npos) << args << " loads " << gl << ":\n" << libs;
+  }
+  // The commands that draw do load them (so the check above can fail).
+  const std::string render = LoadedLibraries("render paper_case1_straight --png f.png --at 1 --size 64x48");
+  for (const char* gl : {"OSMesa", "lksim_gfx", "assimp"}) EXPECT_NE(render.find(gl), std::string::npos) << gl << "\n" << render;
+}
+
+}  // namespace
+}  // namespace lksim

@@ -50,8 +50,10 @@ def sweep(scenario, vary, set=None, client=None, chunk_size=None, workers=None):
     scenario = str(scenario)
     base_sets = set_strings(set)
     keys, variants = _variants(vary)
-    # Bad input fails here, before anything is sent anywhere.
-    _core.Simulation(scenario, base_sets + set_strings(variants[0]))
+    # Bad input fails here, before anything is sent anywhere (every variant
+    # of a grid up to 1000, as lksim sweep; the first of a larger one).
+    for variant in variants[:1000]:
+        _core.Simulation(scenario, base_sets + set_strings(variant))
     if client is None:
         n = workers or _os.cpu_count() or 1
         size = chunk_size or max(1, -(-len(variants) // (4 * n)))

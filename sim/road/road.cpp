@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace lksim {
@@ -121,6 +122,31 @@ int FollowLane(const NetworkRoad& road, int sec, int lane, int dir, std::vector<
   }
 }
 
+// The kept lane's centre offset in a section, when nothing there varies.
+double ConstantCentre(const NetworkRoad& road, int sec, int lane) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto constant = [](const CubicRecords& r, double from) {
+    return r.records.size() <= 1 && (r.records.empty() || (r.records[0].b == 0 && r.records[0].c == 0 &&
+                                                           r.records[0].d == 0 && r.records[0].start_m <= from));
+  };
+  const LaneSection& ls = road.sections[sec];
+  if (lane == 0 || !constant(road.lane_offset, ls.s_m)) return nan;
+  const std::vector<Lane>& side = lane > 0 ? ls.left : ls.right;
+  for (int i = 0; i < std::abs(lane) && i < static_cast<int>(side.size()); ++i)
+    if (!constant(side[i].width, 0)) return nan;
+  // The same arithmetic as KeptLane's general path.
+  double ti, to, d1, d2;
+  ls.Border(lane > 0 ? lane - 1 : lane + 1, 0, &ti, &d1, &d2);
+  ls.Border(lane, 0, &to, &d1, &d2);
+  return road.lane_offset.Value(ls.s_m) + 0.5 * (ti + to);
+}
+
+void FillConstantCentres(RoutePiece& p) {
+  p.constant_centre_m.resize(p.lane_of_section.size());
+  for (size_t i = 0; i < p.lane_of_section.size(); ++i)
+    p.constant_centre_m[i] = ConstantCentre(*p.road, static_cast<int>(i), p.lane_of_section[i]);
+}
+
 }  // namespace
 
 double WrapAngle(double a) {
@@ -136,6 +162,7 @@ Road::Road(std::vector<RoadSegment> segments, double lane_width_m, RoadPose star
   const NetworkRoad& r = network_->roads.front();
   RoutePiece p;
   p.road = &r, p.length_m = r.length_m, p.lane_of_section = {-1};
+  FillConstantCentres(p);
   route_.push_back(p);
   length_m_ = r.length_m;
 }
@@ -193,6 +220,7 @@ void Road::BuildRoute(const NetworkRoad* road, int lane, double start_s) {
     p.enter_s_m = enter;
     p.length_m = std::fabs(exit - enter);
     if (first) start_station_m_ = std::fabs(start_s - enter);
+    FillConstantCentres(p);
     route_.push_back(p);
     station += p.length_m;
     first = false;
@@ -273,6 +301,11 @@ Road::LaneAt Road::KeptLane(double station, bool with_bounds) const {
     s = std::clamp(s, lo, hi), sec = best;
   }
   const int lane = piece.lane_of_section[sec];
+  if (!with_bounds && !std::isnan(piece.constant_centre_m[sec])) {
+    LaneAt r;
+    r.centre_m = piece.reversed ? -piece.constant_centre_m[sec] : piece.constant_centre_m[sec];
+    return r;
+  }
   // The centre: the lane offset plus the mean of the lane's two borders.
   double o, o1, o2, ti, ti1, ti2, to, to1, to2;
   road.lane_offset.Eval(s, &o, &o1, &o2);

@@ -67,6 +67,10 @@ struct RoutePiece {
   double length_m = 0;      // its length along the route
   double enter_s_m = 0;     // road s where it begins
   std::vector<int> lane_of_section;  // the kept lane in each of the road's sections (0: none)
+  // The lane centre's offset (road frame) in each section when it is
+  // constant there (constant widths and lane offset), else NaN: projections
+  // skip the cubics.
+  std::vector<double> constant_centre_m;
   double RoadS(double station_m) const { return reversed ? enter_s_m - (station_m - this->station_m)
                                                          : enter_s_m + (station_m - this->station_m); }
 };

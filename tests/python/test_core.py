@@ -1,0 +1,161 @@
+# lksim from Python against the CLI: runs, tyre, the external controller,
+# bad input, rendering.
+import csv
+import json
+import math
+import os
+
+import numpy as np
+import pytest
+
+import lksim
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    cols = {}
+    for i, name in enumerate(header):
+        values = [r[i] for r in body]
+        try:
+            cols[name] = np.array([float(v) for v in values])
+        except ValueError:
+            cols[name] = np.array(values)
+    return cols
+
+
+@pytest.mark.parametrize("scenario,sets", [("paper_case1_straight", None),
+                                           ("paper_case2_curve", {"vehicle.speed_kmh": 35, "road.friction": 0.6}),
+                                           ("road_test_track", {"duration_s": 12})])
+def test_run_is_bit_identical_to_the_cli_csv(tmp_path, cli, scenario, sets):
+    args = [a for k, v in (sets or {}).items() for a in ("--set", "%s=%s" % (k, json.dumps(v)))]
+    cli("run", scenario, *args, "--csv", tmp_path / "t.csv", "--summary", tmp_path / "s.json")
+    want = read_csv(tmp_path / "t.csv")
+    got = lksim.run(scenario, set=sets)
+    assert list(got.columns) == list(want) == lksim.column_names()
+    for name, values in want.items():
+        assert got.columns[name].dtype == values.dtype or values.dtype.kind == "U", name
+        # Exactly equal: the CSV's numbers are shortest round-trip decimals.
+        assert np.array_equal(got.columns[name], values), name
+    summary = json.load(open(tmp_path / "s.json"))
+    assert got.summary == summary
+
+
+def test_tyre_is_vectorised_and_matches_the_cli(tmp_path, cli, source_dir):
+    tir = os.path.join(source_dir, "assets", "tyres", "pacejka2006_205_60R15.tir")
+    alpha_deg = np.linspace(-12, 12, 25)
+    for fz in (1500.0, 4000.0, 7000.0):
+        for kappa in (0.0, -0.05, 0.08):
+            out = tmp_path / "sweep.csv"
+            cli("tyre", tir, "--fz", fz, "--kappa", kappa, "--vx", 25, "--sweep", "alpha", "--from", -12, "--to", 12,
+                "--steps", 25, "--csv", out)
+            want = read_csv(out)
+            assert np.array_equal(want["alpha_deg"], alpha_deg)
+            got = lksim.tyre(tir, fz, alpha_deg * (math.pi / 180), kappa, 25.0)
+            for key in ("fx_n", "fy_n", "mz_nm"):
+                np.testing.assert_array_equal(got[key], want[key], err_msg="%s fz %g kappa %g" % (key, fz, kappa))
+    # Broadcasting: a load column against a slip row gives the grid.
+    grid = lksim.tyre(tir, np.array([[2000.0], [4000.0]]), np.array([0.0, 0.05, 0.1]), 0.0, 20.0)
+    assert grid["fy_n"].shape == (2, 3)
+    assert abs(grid["fy_n"][1, 2]) > abs(grid["fy_n"][0, 2]) > 0
+
+
+def step_all(sim, **inputs):
+    rows = [sim.telemetry()]
+    while sim.time_s < sim.duration_s - 1e-9:
+        sim.step(1, **inputs)
+        rows.append(sim.telemetry())
+    return rows
+
+
+def test_external_zero_volts_is_standby_and_the_driver_still_wins():
+    # Case 1: the driver pushes (assist), then lets go; lane keeping would act.
+    standby = lksim.run("paper_case1_straight", set={"lks.enabled": False})
+    rows = step_all(lksim.Simulation("paper_case1_straight"), motor_voltage_v=0.0)
+    modes = [r["mode"] for r in rows]
+    assert "assist" in modes and "external" in modes and "lane_keep" not in modes
+    for name, values in standby.columns.items():
+        got = np.array([r[name] for r in rows])
+        if name == "mode":
+            # From the first controller tick on (row 0 is the state before it).
+            expect = np.where(values == "standby", "external", values)
+            expect[0] = values[0]
+            assert np.array_equal(got, expect)
+        else:
+            assert np.array_equal(got, values), name
+    # While the driver steers, the external voltage is ignored.
+    pushed = step_all(lksim.Simulation("paper_case1_straight"), motor_voltage_v=5.0)
+    assert all(r["mode"] == "assist" for r in pushed if r["driver_operating"] == 1)
+    assert any(r["motor_voltage_v"] == 5.0 for r in pushed if r["mode"] == "external")
+
+
+def test_supply_clamp_holds_for_external_voltage():
+    sim = lksim.Simulation("paper_case1_straight")
+    sim.step(10, motor_voltage_v=1e6, driver_torque_nm=0.0)
+    t = sim.telemetry()
+    assert t["mode"] == "external"
+    assert t["motor_voltage_v"] == 12.0  # the EPS file's supply_voltage_v
+
+
+def test_simulation_reset_and_params():
+    sim = lksim.Simulation("paper_case2_curve")
+    sim.step(300)
+    assert abs(sim.time_s - 3.0) < 1e-9
+    first = sim.telemetry()
+    assert sim.params.tlc_threshold_s == 3.5
+    sim.params.tlc_threshold_s = 2.0
+    sim.params.target_speed_kmh = 30
+    assert sim.params.tlc_threshold_s == 2.0
+    assert abs(sim.params.target_speed_kmh - 30) < 1e-12
+    sim.reset()
+    assert sim.time_s == 0 and sim.params.tlc_threshold_s == 3.5
+    sim.step(300)
+    assert sim.telemetry() == first
+    with pytest.raises(lksim.InputError, match="tlc_threshold_s"):
+        sim.params.tlc_threshold_s = -1
+    with pytest.raises(lksim.InputError, match="not a tunable parameter"):
+        sim.params.no_such_thing = 1
+
+
+def cli_error(cli, *args):
+    p = cli(*args, check=False)
+    assert p.returncode == 2, p.stderr
+    assert p.stderr.startswith("lksim: error: ")
+    return p.stderr.strip()[len("lksim: error: "):]
+
+
+def test_bad_input_raises_with_the_cli_message(tmp_path, cli):
+    cases = [("no_such_scenario", None), ("paper_case1_straight", {"vehicle.speed_kmh": 900}),
+             ("paper_case1_straight", {"road.frction": 0.5}), ("paper_case1_straight", {"lks.release_rule": "x"})]
+    for scenario, sets in cases:
+        args = [a for k, v in (sets or {}).items() for a in ("--set", "%s=%s" % (k, json.dumps(v) if not isinstance(v, str) else v))]
+        message = cli_error(cli, "run", scenario, *args, "--csv", tmp_path / "x.csv", "--summary", tmp_path / "x.json")
+        for call in (lambda: lksim.run(scenario, set=sets), lambda: lksim.Simulation(scenario, set=sets)):
+            with pytest.raises(lksim.InputError) as e:
+                call()
+            assert str(e.value) == message
+            assert isinstance(e.value, ValueError)
+    with pytest.raises(lksim.InputError, match="fz_n must be > 0"):
+        lksim.tyre(os.path.join(os.environ.get("LKSIM_SOURCE_DIR", "."), "assets/tyres/pacejka2006_205_60R15.tir"),
+                   [4000, 0], 0.0, 0.0, 20.0)
+    with pytest.raises(lksim.InputError):
+        lksim.tyre("no_such.tir", 4000, 0.0, 0.0, 20.0)
+    with pytest.raises(lksim.InputError, match="camera"):
+        lksim.render("paper_case1_straight", at_s=1, camera="sideways")
+    with pytest.raises(lksim.InputError, match="at_s"):
+        lksim.render("paper_case1_straight", at_s=100)
+    with pytest.raises(lksim.InputError):
+        lksim.run("paper_case1_straight", set=["not", "a", "dict"])
+    with pytest.raises(ValueError):
+        lksim.Simulation("paper_case1_straight").step(1, motor_voltage_v=float("nan"))
+
+
+def test_render_is_the_cli_frame(tmp_path, cli):
+    img = lksim.render("paper_case1_straight", at_s=6, size=(320, 180))
+    assert img.shape == (180, 320, 3) and img.dtype == np.uint8
+    cli("render", "paper_case1_straight", "--png", tmp_path / "f.png", "--at", 6, "--size", "320x180")
+    import matplotlib.image
+    png = (matplotlib.image.imread(str(tmp_path / "f.png"))[:, :, :3] * 255).round().astype(np.uint8)
+    assert np.array_equal(img, png)
+    assert img.std() > 10  # not a blank frame
