@@ -55,7 +55,7 @@ def main():
         1000 * statistics.median(py), 1000 * cli_run, statistics.median(py) / cli_run), flush=True)
 
     import distributed
-    vary = {"vehicle.speed_kmh": [10 + i for i in range(40)], "road.friction": [0.5, 0.9]}
+    vary = {"vehicle.speed_kmh": [10 + i for i in range(80)], "road.friction": [0.5, 0.9]}
     for workers in (1, 2):
         with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
                                       silence_logs=logging.ERROR) as cluster, distributed.Client(cluster) as client:
