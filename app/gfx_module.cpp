@@ -2,6 +2,8 @@
 // (gfx_api.h). Everything that maps OSMesa and LLVM lives on this side.
 #include <GL/gl.h>
 
+#include <functional>
+
 #include "atomic_file.h"
 #include "gfx_api.h"
 #include "offscreen.h"
@@ -13,25 +15,24 @@
 namespace lksim {
 namespace {
 
-void NcapSheetPng(const std::vector<NcapResult>& results, const Params& p, int w, int h, const std::string& title,
-                  const std::string& path) {
+// A 2D sheet drawn with ImGui into an offscreen frame, written as a PNG.
+void SheetPng(const Params& p, int w, int h, const std::function<void()>& draw, const std::string& path) {
   Offscreen gl(p, w, h);
   gl.renderer->Resize(w, h);
   gl.renderer->BindFramebuffer();
   gl.ui->BeginFrame(w, h);
-  DrawNcapSheet(results, w, h, title);
+  draw();
   gl.ui->EndFrame();
   WriteFileAtomically(path, EncodePng(Checked(gl.renderer->ReadPixels())));
 }
 
+void NcapSheetPng(const std::vector<NcapResult>& results, const Params& p, int w, int h, const std::string& title,
+                  const std::string& path) {
+  SheetPng(p, w, h, [&] { DrawNcapSheet(results, w, h, title); }, path);
+}
+
 void RoadMapPng(const RoadNetwork& net, int w, int h, const std::string& title, const std::string& path) {
-  Offscreen gl(Params{}, w, h);
-  gl.renderer->Resize(w, h);
-  gl.renderer->BindFramebuffer();
-  gl.ui->BeginFrame(w, h);
-  DrawRoadMap(net, w, h, title);
-  gl.ui->EndFrame();
-  WriteFileAtomically(path, EncodePng(Checked(gl.renderer->ReadPixels())));
+  SheetPng(Params{}, w, h, [&] { DrawRoadMap(net, w, h, title); }, path);
 }
 
 // The frame `lksim render --png --at` draws, as RGB bytes.

@@ -85,7 +85,9 @@ void DrawHud(const Params& p, const std::vector<Telemetry>& h, int width, int he
   charts[3] = {"TLC", "t [s]", "s", t0, t1, 0, static_cast<float>(p.lks.tlc_horizon_s) * 1.05f,
                {Series(h, from, [](T t) { return t.tlc_s; }, 1, kGreen, "TLC")},
                {{static_cast<float>(p.lks.tlc_threshold_s), kRed}}, bands};
-  AutoRange(charts[0].series, 10, &charts[0].y_min, &charts[0].y_max);
+  // The steering axis fits the actual angle; the target (unbounded outside
+  // lane keeping) is drawn clipped to it.
+  AutoRange({charts[0].series[0]}, 10, &charts[0].y_min, &charts[0].y_max);
   AutoRange(charts[1].series, 2.5f * static_cast<float>(p.lks.torque_threshold_nm), &charts[1].y_min, &charts[1].y_max);
   AutoRange(charts[2].series, 4, &charts[2].y_min, &charts[2].y_max);
   for (int i = 0; i < 4; ++i) {
@@ -140,7 +142,7 @@ void DrawFigure(const Params& p, const std::vector<Telemetry>& h, int width, int
               {{static_cast<float>(p.lks.tlc_threshold_s), kRed}}, bands};
   plots[2] = {"motor voltage", "t [s]", "V", 0, t_end, 0, 0,
               {Series(h, 0, [](T t) { return t.motor_voltage_v; }, 1, kOrange, "U")}, {}, bands};
-  AutoRange(plots[0].series, 10, &plots[0].y_min, &plots[0].y_max);
+  AutoRange({plots[0].series[0]}, 10, &plots[0].y_min, &plots[0].y_max);
   AutoRange(plots[2].series, 2, &plots[2].y_min, &plots[2].y_max);
   for (int i = 0; i < 3; ++i) {
     const float y0 = top + static_cast<float>(i) * (ph + gap);

@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <Eigen/LU>
 #include <stdexcept>
 
 #include "io/text_source.h"
@@ -60,6 +61,8 @@ Renderer::Renderer(const VehicleModel& model) {
   GlVersion();  // throws on a dead context
   mesh_program_ = Program("mesh");
   flat_program_ = Program("flat");
+  sky_program_ = Program("sky");
+  glGenVertexArrays(1, &sky_vao_);
   for (const MeshPart& m : model.parts) {
     GpuPart g;
     g.color = m.color;
@@ -105,6 +108,8 @@ Renderer::~Renderer() {
   if (depth_rb_) glDeleteRenderbuffers(1, &depth_rb_);
   glDeleteProgram(mesh_program_);
   glDeleteProgram(flat_program_);
+  glDeleteProgram(sky_program_);
+  glDeleteVertexArrays(1, &sky_vao_);
 }
 
 void Renderer::Resize(int w, int h) {
@@ -141,9 +146,13 @@ void Renderer::Draw(const Scene& scene) {
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
   const Mat4f vp = scene.projection * scene.view;
-
+  const Vec3f horizon(0.78f, 0.84f, 0.90f), zenith(0.36f, 0.55f, 0.85f);
   glUseProgram(flat_program_);
   SetMat4(flat_program_, "u_view_projection", vp);
+  glUniform3f(glGetUniformLocation(flat_program_, "u_eye"), scene.eye.x(), scene.eye.y(), scene.eye.z());
+  glUniform3f(glGetUniformLocation(flat_program_, "u_fog_color"), horizon.x(), horizon.y(), horizon.z());
+  glUniform1f(glGetUniformLocation(flat_program_, "u_fog_start_m"), scene.fog_start_m);
+  glUniform1f(glGetUniformLocation(flat_program_, "u_fog_end_m"), scene.fog_end_m);
   glBindVertexArray(ground_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, ground_vbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.ground.size() * sizeof(ColoredVertex)),
@@ -154,12 +163,26 @@ void Renderer::Draw(const Scene& scene) {
 
   glUseProgram(mesh_program_);
   SetMat4(mesh_program_, "u_view_projection", vp);
+  glUniform3f(glGetUniformLocation(mesh_program_, "u_eye"), scene.eye.x(), scene.eye.y(), scene.eye.z());
   for (const GpuPart& g : parts_) {
+    // Paint and glass shine; tyres and rims hardly.
+    glUniform1f(glGetUniformLocation(mesh_program_, "u_shininess"), g.wheel >= 0 ? 8.0f : 40.0f);
     SetMat4(mesh_program_, "u_model", g.wheel >= 0 ? scene.wheel_pose[g.wheel] : scene.body_pose);
     glUniform3f(glGetUniformLocation(mesh_program_, "u_color"), g.color.x(), g.color.y(), g.color.z());
     glBindVertexArray(g.vao);
     glDrawArrays(GL_TRIANGLES, 0, g.count);
   }
+  // The sky last, at the far plane, where nothing was drawn: depth-tested,
+  // so llvmpipe shades only the pixels the ground and car left empty.
+  glDepthMask(GL_FALSE);
+  glDepthFunc(GL_LEQUAL);
+  glUseProgram(sky_program_);
+  SetMat4(sky_program_, "u_inverse_view_projection", vp.inverse());
+  glUniform3f(glGetUniformLocation(sky_program_, "u_horizon"), horizon.x(), horizon.y(), horizon.z());
+  glUniform3f(glGetUniformLocation(sky_program_, "u_zenith"), zenith.x(), zenith.y(), zenith.z());
+  glBindVertexArray(sky_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
   glBindVertexArray(0);
 }
 

@@ -40,7 +40,7 @@ class Renderer {
     Vec3f color;
     int wheel = -1;
   };
-  GLuint mesh_program_ = 0, flat_program_ = 0;
+  GLuint mesh_program_ = 0, flat_program_ = 0, sky_program_ = 0, sky_vao_ = 0;
   GLuint ground_vao_ = 0, ground_vbo_ = 0;
   std::vector<GpuPart> parts_;
   GLuint fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;

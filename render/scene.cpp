@@ -11,8 +11,13 @@ namespace {
 
 constexpr float kAsphalt[3] = {0.30f, 0.30f, 0.32f};
 constexpr float kGrass[3] = {0.32f, 0.52f, 0.28f};
-constexpr float kGrassWarn[3] = {0.62f, 0.58f, 0.22f};      // LDW warning: amber-tinted
-constexpr float kGrassDeparted[3] = {0.62f, 0.28f, 0.22f};  // departed: red-tinted
+constexpr float kGrassDark[3] = {0.29f, 0.48f, 0.25f};
+constexpr float kWarnGlow[3] = {1.0f, 0.72f, 0.12f};      // LDW warning: the line glows amber
+constexpr float kDepartedGlow[3] = {1.0f, 0.25f, 0.15f};  // crossed: red
+constexpr float kShadow[3] = {0.14f, 0.14f, 0.15f};
+constexpr float kShadowRim[3] = {0.22f, 0.22f, 0.23f};
+constexpr float kPostWhite[3] = {0.92f, 0.92f, 0.90f};
+constexpr float kPostBand[3] = {0.08f, 0.08f, 0.08f};
 constexpr float kWhite[3] = {0.95f, 0.95f, 0.95f};
 constexpr float kYellow[3] = {0.95f, 0.78f, 0.15f};
 constexpr float kTrail[3] = {0.15f, 0.45f, 0.95f};
@@ -49,6 +54,27 @@ const float* LaneColour(LaneType t) {
 void AddQuad(std::vector<ColoredVertex>& out, const GroundQuad& q, float z, const float rgb[3]) {
   for (int i : {0, 1, 2, 2, 1, 3})
     out.push_back({static_cast<float>(q.x[i]), static_cast<float>(q.y[i]), z, rgb[0], rgb[1], rgb[2]});
+}
+
+// A roadside post: a 0.12 m square column 1 m tall, white with a black band.
+void Post(std::vector<ColoredVertex>& out, float x, float y) {
+  constexpr float h = 0.06f;
+  const float bands[3][3] = {{0.0f, 0.72f, 0}, {0.72f, 0.88f, 1}, {0.88f, 1.0f, 0}};
+  const Eigen::Vector2f c[4] = {{x - h, y - h}, {x + h, y - h}, {x + h, y + h}, {x - h, y + h}};
+  for (const auto& band : bands) {
+    const float* rgb = band[2] > 0 ? kPostBand : kPostWhite;
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Vector2f& a = c[i];
+      const Eigen::Vector2f& b = c[(i + 1) % 4];
+      // Faces lit a little differently, so the column reads as solid.
+      const float shade = 0.8f + 0.06f * static_cast<float>(i);
+      const ColoredVertex q[4] = {{a.x(), a.y(), band[0], rgb[0] * shade, rgb[1] * shade, rgb[2] * shade},
+                                  {b.x(), b.y(), band[0], rgb[0] * shade, rgb[1] * shade, rgb[2] * shade},
+                                  {a.x(), a.y(), band[1], rgb[0] * shade, rgb[1] * shade, rgb[2] * shade},
+                                  {b.x(), b.y(), band[1], rgb[0] * shade, rgb[1] * shade, rgb[2] * shade}};
+      for (int k : {0, 1, 2, 2, 1, 3}) out.push_back(q[k]);
+    }
+  }
 }
 
 Mat4f Pose(double x, double y, double z, double yaw) {
@@ -164,21 +190,27 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
     sc.eye = Vec3f(static_cast<float>(v.x_m), static_cast<float>(v.y_m), 100);
     sc.view = LookAt(sc.eye, Vec3f(sc.eye.x(), sc.eye.y(), 0), Vec3f(0, 1, 0));
     sc.projection = Orthographic(-w / 2, w / 2, -h / 2, h / 2, 1, 200);
+    sc.fog_start_m = 1e6f, sc.fog_end_m = 2e6f;
     const double reach = std::hypot(w, h);
     s_lo = now.station_m - reach;
     s_hi = now.station_m + reach;
   }
   s_lo = std::max(s_lo, -50.0);
 
-  // Road: asphalt over the lane, 0.5 m shoulders, and a neighbouring lane
-  // beyond a dashed edge; the edge lines; the trail, path and markers above.
-  // Grass around the car (tinted by the LDW warning and after a departure),
-  // under everything else.
+  // Grass in 50 m tiles of two greens, fixed to the ground (they stream past
+  // at speed), under everything else.
   {
-    const float* grass = sc.lane_departure ? kGrassDeparted : sc.ldw_warning ? kGrassWarn : kGrass;
-    const float cx = static_cast<float>(v.x_m), cy = static_cast<float>(v.y_m), r = 600;
-    const Eigen::Vector2f q[4] = {{cx - r, cy - r}, {cx + r, cy - r}, {cx - r, cy + r}, {cx + r, cy + r}};
-    for (int i : {0, 1, 2, 2, 1, 3}) sc.ground.push_back({q[i].x(), q[i].y(), -0.02f, grass[0], grass[1], grass[2]});
+    // 50 m tiles: finer ones cost llvmpipe frame rate (triangle setup).
+    constexpr float kTile = 50, kReach = 350;
+    const float gx = std::floor(static_cast<float>(v.x_m) / kTile) * kTile;
+    const float gy = std::floor(static_cast<float>(v.y_m) / kTile) * kTile;
+    for (float x = gx - kReach; x < gx + kReach; x += kTile)
+      for (float y = gy - kReach; y < gy + kReach; y += kTile) {
+        const bool odd = (static_cast<int>(std::floor(x / kTile)) + static_cast<int>(std::floor(y / kTile))) & 1;
+        const float* c = odd ? kGrass : kGrassDark;
+        const Eigen::Vector2f q[4] = {{x, y}, {x + kTile, y}, {x, y + kTile}, {x + kTile, y + kTile}};
+        for (int i : {0, 1, 2, 2, 1, 3}) sc.ground.push_back({q[i].x(), q[i].y(), -0.02f, c[0], c[1], c[2]});
+      }
   }
   // Every lane of every road in view, and its marks, as the road says. A
   // segment road runs on past its ends as straight tangents.
@@ -193,6 +225,52 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
   }
   for (const LaneQuad& q : drawing.lanes) AddQuad(sc.ground, q.quad, 0.0f, LaneColour(q.type));
   for (const MarkQuad& q : drawing.marks) AddQuad(sc.ground, q.quad, 0.012f, q.yellow ? kYellow : kWhite);
+  // Roadside posts every 50 m, 0.75 m beyond the outermost lane: on a
+  // straight they are what shows the speed.
+  std::vector<std::pair<double, double>> posts;
+  if (!road.ends()) {
+    posts = RoadPosts(road.network().roads.front(), s_lo, s_hi, 50.0, 0.75, true);
+  } else {
+    for (const NetworkRoad& r : road.network().roads)
+      for (const auto& [a, b] : RoadRangesNear(r, v.x_m, v.y_m, reach)) {
+        auto more = RoadPosts(r, a, b, 50.0, 0.75, false);
+        posts.insert(posts.end(), more.begin(), more.end());
+      }
+  }
+  for (const auto& [x, y] : posts) Post(sc.ground, static_cast<float>(x), static_cast<float>(y));
+  // The LDW cue: the boundary about to be crossed glows amber (red once
+  // crossed) beside the car; nothing else changes colour.
+  if (sc.ldw_warning || sc.lane_departure) {
+    const LaneBoundaries b = road.BoundariesAt(now.station_m);
+    const bool left = b.left_m - now.lateral_offset_m < now.lateral_offset_m - b.right_m;
+    const double e = left ? b.left_m : b.right_m;
+    std::vector<Eigen::Vector2f> line;
+    for (double s = now.station_m - 6; s <= now.station_m + 45; s += 1.0) {
+      const RoadPose c = road.PoseAt(s);
+      line.emplace_back(static_cast<float>(c.x_m - e * std::sin(c.heading_rad)),
+                        static_cast<float>(c.y_m + e * std::cos(c.heading_rad)));
+    }
+    Ribbon(sc.ground, line, 0.2f, 0.016f, sc.lane_departure ? kDepartedGlow : kWarnGlow);
+  }
+  // A soft-edged shadow under the car: a dark ellipse and a lighter rim.
+  {
+    const double c = std::cos(v.yaw_rad), sn = std::sin(v.yaw_rad);
+    const double mid = 0.5 * (p.vehicle.cg_to_front_axle_m - p.vehicle.cg_to_rear_axle_m);
+    const double ra = 0.5 * (p.vehicle.cg_to_front_axle_m + p.vehicle.cg_to_rear_axle_m) + 0.75;
+    const double rb = 0.5 * p.vehicle.track_front_m + 0.2;
+    for (const auto& [scale, rgb] : {std::pair<double, const float*>{1.12, kShadowRim}, {1.0, kShadow}}) {
+      const float z = scale > 1 ? 0.013f : 0.014f;
+      for (int k = 0; k < 24; ++k) {
+        auto at = [&](int i) {
+          const double a = 2 * 3.14159265358979323846 * i / 24;
+          const double bx = mid + scale * ra * std::cos(a), by = scale * rb * std::sin(a);
+          return Eigen::Vector2f(static_cast<float>(v.x_m + c * bx - sn * by), static_cast<float>(v.y_m + sn * bx + c * by));
+        };
+        const Eigen::Vector2f o(static_cast<float>(v.x_m + c * mid), static_cast<float>(v.y_m + sn * mid));
+        for (const Eigen::Vector2f& q : {o, at(k), at(k + 1)}) sc.ground.push_back({q.x(), q.y(), z, rgb[0], rgb[1], rgb[2]});
+      }
+    }
+  }
   Ribbon(sc.ground, trail, 0.07f, 0.02f, kTrail);
   // The predicted path, red when TLC is under the threshold (a crossing soon).
   const double horizon = std::min(now.tlc_s, 5.0);

@@ -37,6 +37,8 @@ struct Scene {
   std::array<Mat4f, 4> wheel_pose{};          // wheel model (centred on its hub) -> ground frame
   bool ldw_warning = false;
   bool lane_departure = false;
+  // Distance fog toward the horizon, m from the eye (the top view has none).
+  float fog_start_m = 80, fog_end_m = 400;
 };
 
 // Wheel hub positions in the model frame (x forward, y left, z up, origin on

@@ -258,5 +258,36 @@ TEST(RenderCli, BadArgumentsAndNoDisplayNeeded) {
   EXPECT_TRUE(fs::exists(dir + "/a.png"));
 }
 
+// The motion cue: on a straight at 20 km/h, two chase frames 1 s apart must
+// differ clearly below the horizon (grass tiles and posts stream past). The
+// scene before the posts and tiles changed 0.45 % of those pixels; now about
+// 18 %. The bar, 5 %, sits well between. The sky above must not change.
+TEST(RenderCli, ChaseFramesShowMotionOnAStraight) {
+  const std::string dir = test::TempDir();
+  Image a, b;
+  std::string err;
+  for (const auto& [at, img] : {std::pair<const char*, Image*>{"0.5", &a}, {"1.5", &b}}) {
+    std::string out;
+    ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --no-hud --size 640x360 --at " + at + " --png " + dir +
+                             "/f" + at + ".png", &out), 0) << out;
+    ASSERT_TRUE(DecodePng(ReadFile(dir + "/f" + at + ".png"), img, &err)) << err;
+  }
+  auto changed = [&](int y0, int y1) {
+    long n = 0, total = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < a.width; ++x, ++total) {
+        int d = 0;
+        for (int c = 0; c < 3; ++c) {
+          const size_t i = 4 * (static_cast<size_t>(y) * a.width + x) + c;
+          d = std::max(d, std::abs(static_cast<int>(a.rgba[i]) - static_cast<int>(b.rgba[i])));
+        }
+        n += d > 10;
+      }
+    return static_cast<double>(n) / static_cast<double>(total);
+  };
+  EXPECT_GT(changed(200, 360), 0.05);  // the ground, below the horizon (y ~ 118 at this size)
+  EXPECT_EQ(changed(0, 100), 0.0);     // the sky
+}
+
 }  // namespace
 }  // namespace lksim

@@ -119,6 +119,26 @@ void DrawRoad(const NetworkRoad& road, double s0, double s1, double step, bool e
   }
 }
 
+std::vector<std::pair<double, double>> RoadPosts(const NetworkRoad& road, double s0, double s1, double spacing,
+                                                 double beyond, bool extend) {
+  std::vector<std::pair<double, double>> out;
+  if (!extend) s0 = std::max(s0, 0.0), s1 = std::min(s1, road.length_m);
+  if (road.sections.empty() || !(spacing > 0)) return out;
+  for (double s = std::ceil(s0 / spacing) * spacing; s <= s1; s += spacing) {
+    const double c = std::clamp(s, 0.0, road.length_m);
+    const LaneSection& ls = road.sections[road.SectionIndexAt(c)];
+    const RoadPose p = road.ReferencePose(s);
+    const double left = Border(road, s, static_cast<int>(ls.left.size())) + beyond;
+    const double right = Border(road, s, -static_cast<int>(ls.right.size())) - beyond;
+    for (double t : {left, right}) {
+      double x, y;
+      At(p, t, &x, &y);
+      out.emplace_back(x, y);
+    }
+  }
+  return out;
+}
+
 std::vector<std::pair<double, double>> RoadRangesNear(const NetworkRoad& road, double x, double y, double radius) {
   std::vector<std::pair<double, double>> ranges;
   constexpr double kCell = 10.0;

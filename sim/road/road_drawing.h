@@ -34,6 +34,11 @@ struct RoadDrawing {
 // unless `extend` lets it run on as tangents), sampled every `step_m`.
 void DrawRoad(const NetworkRoad& road, double s0_m, double s1_m, double step_m, bool extend, RoadDrawing* out);
 
+// Roadside posts every `spacing_m` of road s (at multiples of it), both sides,
+// `beyond_m` outside the outermost lane: their ground positions (x, y).
+std::vector<std::pair<double, double>> RoadPosts(const NetworkRoad& road, double s0_m, double s1_m, double spacing_m,
+                                                 double beyond_m, bool extend);
+
 // The stretches [s0, s1] of `road` whose reference line passes within
 // `radius_m` of (x, y), found on a 10 m grid and padded by one cell.
 std::vector<std::pair<double, double>> RoadRangesNear(const NetworkRoad& road, double x_m, double y_m,
