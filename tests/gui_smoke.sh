@@ -36,7 +36,8 @@ work=$2
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
 "$gui" "$work/scenario.json" --log "$work/log.csv" --screenshot-dir "$work" 2>"$work/stderr" &
 pid=$!
-wid=$(xdotool search --sync --onlyvisible --name '^lksim$' | head -1)
+# The title names the scenario.
+wid=$(xdotool search --sync --onlyvisible --name '^lksim - scenario$' | head -1)
 xdotool windowfocus --sync "$wid" || true
 sleep 1.0
 xdotool keydown Right; sleep 1.0; xdotool keyup Right
@@ -52,6 +53,10 @@ sleep 0.5
 kill -0 "$pid"  # still running
 xdotool key F12
 sleep 1.0
+# Paused, two more screenshots at the same time: neither overwrites.
+xdotool key space; sleep 0.3
+xdotool key F12; sleep 0.6
+xdotool key F12; sleep 0.6
 kill -TERM "$pid"
 wait "$pid"
 INNER
@@ -79,6 +84,8 @@ print(f"log: {len(rows)} rows, push until {t_push_end:.2f} s, then {late[-1]['mo
 PY
 
 shot=$(ls "$work"/lksim_screenshot_*.png | head -1)
+shots=$(ls "$work"/lksim_screenshot_*.png | wc -l)
+[ "$shots" -ge 3 ] || { echo "gui_smoke: F12 three times gave $shots screenshot files (one overwrote another)" >&2; exit 1; }
 # Not blank: the screenshot differs from a uniform image, and it holds road
 # grey and the HUD's dark panels (checked by decoding with the project's code).
 python3 - "$shot" <<'PY'

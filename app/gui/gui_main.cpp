@@ -160,7 +160,8 @@ int Run(const std::vector<std::string>& args) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  GLFWwindow* win = glfwCreateWindow(width, height, "lksim", nullptr, nullptr);
+  // The title names the scenario (and follows a load).
+  GLFWwindow* win = glfwCreateWindow(width, height, ("lksim - " + app.session->scenario().name).c_str(), nullptr, nullptr);
   if (!win) {
     glfwTerminate();
     std::cerr << "lksim-gui: error: cannot create an OpenGL 3.3 window. Use `lksim render` for headless output.\n";
@@ -201,6 +202,7 @@ int Run(const std::vector<std::string>& args) {
         try {
           app.session->Load(LoadScenario(app.ui.load_request));
           app.ui.message = "loaded " + app.ui.load_request;
+          glfwSetWindowTitle(win, ("lksim - " + app.session->scenario().name).c_str());
         } catch (const std::exception& e) {
           app.ui.message = std::string("cannot load: ") + e.what();
         }
@@ -289,8 +291,11 @@ int Run(const std::vector<std::string>& args) {
 
       if (app.ui.want_screenshot) {  // the whole window, panels included
         app.ui.want_screenshot = false;
-        char name[64];
+        // Never overwrite: a second shot at the same time gets _2, _3, ...
+        char name[80];
         std::snprintf(name, sizeof name, "/lksim_screenshot_%06.2f.png", app.session->state().time_s);
+        for (int k = 2; std::filesystem::exists(app.screenshot_dir + name) && k < 10000; ++k)
+          std::snprintf(name, sizeof name, "/lksim_screenshot_%06.2f_%d.png", app.session->state().time_s, k);
         try {
           WriteFileAtomically(app.screenshot_dir + name, EncodePng(ReadWindow(fw, fh)));
           app.ui.message = "saved " + app.screenshot_dir + name;
