@@ -220,7 +220,12 @@ int Run(const std::vector<std::string>& args) {
       orbit_y = my;
 
       // Input is read before the physics of this frame: it acts within one frame.
+      // The real-time factor achieved: simulated over wall time, smoothed.
+      const double sim_before = app.session->state().time_s;
       app.session->Advance(bench_frames > 0 ? 1.0 / 60 : std::min(wall_dt, 0.25));
+      if (wall_dt > 0)
+        app.ui.achieved_speed = static_cast<float>(0.9 * app.ui.achieved_speed +
+                                                   0.1 * (app.session->state().time_s - sim_before) / wall_dt);
       if (!app.session->halted().empty())
         app.ui.message = "stopped: " + app.session->halted() + " (R restarts, Back 2 s rewinds)";
 

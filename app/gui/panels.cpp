@@ -38,6 +38,9 @@ void ControlPanel(Session& s, UiState& ui) {
   if (ImGui::Button("Back 2 s")) s.Rewind(2.0);
   float speed = static_cast<float>(s.speed_factor);
   if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "%.1fx", ImGuiSliderFlags_Logarithmic)) s.speed_factor = speed;
+  // What the setting achieves on this machine (it may not keep up at 10x).
+  ImGui::TextColored(!s.paused && ui.achieved_speed < 0.9f * speed ? ImVec4(1, 0.7f, 0.3f, 1) : ImVec4(0.7f, 0.8f, 0.7f, 1),
+                     "achieves %.2fx real time", s.paused ? 0.0f : ui.achieved_speed);
   int cam = static_cast<int>(ui.camera.kind);
   ImGui::RadioButton("chase (1)", &cam, 0);
   ImGui::SameLine();
@@ -49,7 +52,7 @@ void ControlPanel(Session& s, UiState& ui) {
   ImGui::SameLine();
   if (ImGui::Button(ui.recording ? "Stop recording" : "Record MP4")) ui.want_record_toggle = true;
   ImGui::Checkbox("tyre explorer", &ui.show_tyres);
-  ImGui::Text("%.0f frames/s   t = %.2f s", ui.fps, s.state().time_s);
+  ImGui::Text("%.0f frames/s   t = %.2f s   %.2fx real time", ui.fps, s.state().time_s, s.paused ? 0.0f : ui.achieved_speed);
   if (!ui.message.empty()) ImGui::TextWrapped("%s", ui.message.c_str());
   ImGui::End();
 }
