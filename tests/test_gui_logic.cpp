@@ -122,6 +122,21 @@ struct NullImGui {
   }
 };
 
+TEST(Session, PausesAtTheScenarioDurationAndResetRestarts) {
+  Session s(LoadScenario("paper_case1_straight", {"duration_s=1.5"}));
+  for (int i = 0; i < 200; ++i) s.Advance(1.0 / 60);  // 3.3 s of wall time at 1x
+  EXPECT_TRUE(s.paused);
+  EXPECT_NEAR(s.state().time_s, 1.5, 1e-9);
+  EXPECT_NE(s.halted().find("the scenario ends at t = 1.50 s"), std::string::npos) << s.halted();
+  s.Advance(1.0);
+  EXPECT_NEAR(s.state().time_s, 1.5, 1e-9);  // stays there
+  s.Reset();
+  s.paused = false;
+  EXPECT_TRUE(s.halted().empty());
+  for (int i = 0; i < 30; ++i) s.Advance(1.0 / 60);
+  EXPECT_NEAR(s.state().time_s, 0.5, 0.02);
+}
+
 TEST(Panels, RunHeadlessAndLeaveTheModelAlone) {
   NullImGui im;
   Session s = MakeSession();

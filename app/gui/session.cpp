@@ -1,5 +1,7 @@
 #include "session.h"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 
@@ -51,9 +53,15 @@ void Session::StepPhysics() {
   }
   const State& s = runner_.state();
   if (runner_.AtOutputSample()) Record();
-  // A file's road ends: pause there and say why (R restarts).
+  // A file's road ends, or the scenario's duration is reached: pause there
+  // and say why (R restarts); the road never silently runs on.
   if (runner_.AtRoadEnd()) {
     halted_ = runner_.RoadEndMessage();
+    paused = true;
+  } else if (s.time_s >= sc_.duration_s - 1e-9) {
+    char what[96];
+    std::snprintf(what, sizeof what, "the scenario ends at t = %.2f s (its duration_s)", sc_.duration_s);
+    halted_ = what;
     paused = true;
   }
   const int per_rewind = std::max(1, static_cast<int>(std::lround(0.1 / dt)));
