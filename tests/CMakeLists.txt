@@ -32,6 +32,10 @@ add_test(NAME GuiSmoke.RealWindowUnderXvfb
          COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_smoke.sh $<TARGET_FILE:lksim-gui> $<TARGET_FILE:lksim>)
 set_tests_properties(GuiSmoke.RealWindowUnderXvfb PROPERTIES TIMEOUT 120)
 
+# The window's --record/--quit-at: an MP4 in simulated time, frames counted.
+add_test(NAME GuiRecord.FramesInSimulatedTime COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_record.sh $<TARGET_FILE:lksim-gui>)
+set_tests_properties(GuiRecord.FramesInSimulatedTime PROPERTIES TIMEOUT 180)
+
 # A 10-minute render counted frame by frame (label "long": skipped under sanitizers).
 add_test(NAME LongRender.TenMinutesOfVideo COMMAND ${CMAKE_SOURCE_DIR}/tests/long_render.sh $<TARGET_FILE:lksim>)
 set_tests_properties(LongRender.TenMinutesOfVideo PROPERTIES TIMEOUT 600 LABELS long)

@@ -37,10 +37,11 @@ std::atomic<bool> g_quit{false};
 void OnSignal(int) { g_quit = true; }
 
 const char* kHelp = R"(usage: lksim-gui [SCENARIO] [--log FILE] [--size WxH] [--screenshot-dir DIR] [--bench-frames N]
+                 [--record FILE.mp4] [--quit-at T] [--speed X]
 
 The interactive lane keeping simulator (docs/user-guide.md). Default scenario:
 paper_case1_straight; drop a scenario file on the window to load it.
-Keys: <- / -> driver torque (-> positive), H hands off, Space pause, . step,
+Keys: <- / -> driver torque (-> steers right: negative), H hands off, Space pause, . step,
 R reset, 1 2 3 cameras, F12 screenshot, Esc or Ctrl+Q quit.
   --log FILE         the same CSV as lksim run, flushed row by row, complete
                      however the app ends (window closed, SIGINT, SIGTERM)
@@ -48,6 +49,11 @@ R reset, 1 2 3 cameras, F12 screenshot, Esc or Ctrl+Q quit.
   --open-panels      start with the Tuning panel and the tyre explorer open
   --bench-frames N   draw N frames as fast as possible (all panels open), print
                      frame-time statistics as JSON, and exit
+  --record FILE.mp4  record from launch (as the Record button does): 30 frames
+                     per simulated second, whatever the window's frame rate
+  --quit-at T        quit cleanly once the simulated time reaches T s (or the
+                     run pauses at its end), the recording finished
+  --speed X          start at X times real time (0.1-10, the speed slider)
 )";
 
 struct App {
@@ -56,6 +62,8 @@ struct App {
   std::string screenshot_dir = "out";
   std::unique_ptr<VideoWriter> video;
   double next_video_time = 0;
+  std::string record_path;  // --record; else screenshot_dir/lksim_recording.mp4
+  double quit_at_s = -1;    // --quit-at
 };
 
 App* g_app = nullptr;
@@ -128,7 +136,8 @@ Image ReadWindow(int w, int h) {
 }
 
 int Run(const std::vector<std::string>& args) {
-  const CliArgs a(args, {"--log", "--size", "--screenshot-dir", "--bench-frames"}, {"--help", "--open-panels"});
+  const CliArgs a(args, {"--log", "--size", "--screenshot-dir", "--bench-frames", "--record", "--quit-at", "--speed"},
+                  {"--help", "--open-panels"});
   if (a.Has("--help")) {
     std::cout << kHelp;
     return 0;
@@ -148,9 +157,15 @@ int Run(const std::vector<std::string>& args) {
   app.ui.panels_start_open = bench_frames > 0 || a.Has("--open-panels");  // the benchmark draws everything
   g_app = &app;
   app.screenshot_dir = a.Value("--screenshot-dir").value_or("out");
+  app.record_path = a.Value("--record").value_or("");
+  app.ui.want_record_toggle = !app.record_path.empty();
+  app.quit_at_s = a.Number("--quit-at", -1);
+  if (a.Has("--quit-at") && !(app.quit_at_s >= 0)) throw UsageError{"--quit-at must be >= 0 s"};
   app.session = std::make_unique<Session>(
       LoadScenario(a.positionals().empty() ? DefaultScenarioPath() : a.positionals()[0]));
   for (const auto& path : EmbeddedScenarioPaths()) app.ui.scenarios.push_back(path);
+  app.session->speed_factor = a.Number("--speed", 1.0);
+  if (!(app.session->speed_factor >= 0.1 && app.session->speed_factor <= 10)) throw UsageError{"--speed must be 0.1-10"};
   if (const auto log = a.Value("--log")) app.session->OpenLog(*log);
 
   if (!glfwInit()) {
@@ -258,8 +273,13 @@ int Run(const std::vector<std::string>& args) {
             app.video.reset();
             app.ui.message = "video written";
           } else {
-            std::filesystem::create_directories(app.screenshot_dir);
-            app.video = std::make_unique<VideoWriter>(app.screenshot_dir + "/lksim_recording.mp4", fw - fw % 2, fh - fh % 2, 30);
+            std::string path = app.record_path;
+            if (path.empty()) {
+              std::filesystem::create_directories(app.screenshot_dir);
+              path = app.screenshot_dir + "/lksim_recording.mp4";
+            }
+            app.video = std::make_unique<VideoWriter>(path, fw - fw % 2, fh - fh % 2, 30);
+            app.ui.message = "recording to " + path;
             app.next_video_time = app.session->state().time_s;
           }
         } catch (const std::exception& e) {
@@ -268,7 +288,12 @@ int Run(const std::vector<std::string>& args) {
         }
         app.ui.recording = static_cast<bool>(app.video);
       }
-      if (app.video && app.session->state().time_s >= app.next_video_time) {
+      // In simulated time: as many frames as 1/30 s steps passed since the
+      // last one (repeated when the window draws slower than 30 fps, none
+      // when faster), never past --quit-at.
+      const double video_until = app.quit_at_s >= 0 ? std::min(app.session->state().time_s, app.quit_at_s + 1e-9)
+                                                     : app.session->state().time_s;
+      if (app.video && video_until >= app.next_video_time - 1e-9) {
         Image img = renderer.ReadPixels();
         if (img.width % 2 || img.height % 2) {  // the encoder needs even sizes: crop
           Image c{img.width - img.width % 2, img.height - img.height % 2, {}};
@@ -277,13 +302,20 @@ int Run(const std::vector<std::string>& args) {
           img = c;
         }
         try {
-          app.video->Write(img);
+          for (; app.video && video_until >= app.next_video_time - 1e-9; app.next_video_time += 1.0 / 30)
+            app.video->Write(img);
         } catch (const std::exception& e) {
           app.video.reset();
           app.ui.recording = false;
           app.ui.message = e.what();
         }
-        app.next_video_time += 1.0 / 30;
+      }
+      // --quit-at: at T, or when the run pauses at its end before T.
+      if (app.quit_at_s >= 0 && (app.session->state().time_s >= app.quit_at_s - 1e-9 ||
+                                 (app.session->paused && !app.session->halted().empty()))) {
+        if (app.video) app.video->Finish();
+        app.video.reset();
+        glfwSetWindowShouldClose(win, 1);
       }
 
       ImGui::SetCurrentContext(ui_ctx);

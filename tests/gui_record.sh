@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The window's recording is in simulated time: `lksim-gui --record F --quit-at
+# T` under Xvfb must quit by itself and leave an MP4 of T x 30 frames (+-2),
+# counted by ffprobe, whatever frame rate the window managed. At 3x speed a
+# frame covers more than 1/30 s of simulated time, so one video frame per
+# window frame would fall short: frames are repeated.
+set -euo pipefail
+gui=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"  # Mesa's DRI driver, as in gui_smoke.sh
+T=6
+xvfb-run -a -s "-screen 0 1280x800x24" \
+  timeout 120 "$gui" paper_case1_straight --size 640x400 --record "$work/rec.mp4" --quit-at $T --speed 3 2>"$work/stderr" \
+  || { echo "gui_record: the window did not quit cleanly" >&2; cat "$work/stderr" >&2; exit 1; }
+[ -s "$work/rec.mp4" ] || { echo "gui_record: no video written" >&2; exit 1; }
+frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$work/rec.mp4")
+want=$((T * 30))
+echo "gui_record: $frames frames for $T simulated seconds (want $want +-2)"
+[ "$frames" -ge $((want - 2)) ] && [ "$frames" -le $((want + 2)) ]
