@@ -137,6 +137,19 @@ TEST(Session, PausesAtTheScenarioDurationAndResetRestarts) {
   EXPECT_NEAR(s.state().time_s, 0.5, 0.02);
 }
 
+TEST(Panels, F1ShowsTheKeyHelp) {
+  NullImGui im;
+  Session s = MakeSession();
+  UiState ui;
+  im.Frame(s, ui);
+  EXPECT_EQ(ImGui::FindWindowByName("Keys"), nullptr);
+  ui.show_help = true;
+  im.Frame(s, ui);
+  const ImGuiWindow* w = ImGui::FindWindowByName("Keys");
+  ASSERT_NE(w, nullptr);
+  EXPECT_TRUE(w->Active);
+}
+
 TEST(Panels, RunHeadlessAndLeaveTheModelAlone) {
   NullImGui im;
   Session s = MakeSession();

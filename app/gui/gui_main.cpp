@@ -42,7 +42,7 @@ const char* kHelp = R"(usage: lksim-gui [SCENARIO] [--log FILE] [--size WxH] [--
 The interactive lane keeping simulator (docs/user-guide.md). Default scenario:
 paper_case1_straight; drop a scenario file on the window to load it.
 Keys: <- / -> driver torque (-> steers right: negative), H hands off, Space pause, . step,
-R reset, 1 2 3 cameras, F12 screenshot, Esc or Ctrl+Q quit.
+R reset, 1 2 3 cameras, F12 screenshot, F1 key help, Esc or Ctrl+Q quit.
   --log FILE         the same CSV as lksim run, flushed row by row, complete
                      however the app ends (window closed, SIGINT, SIGTERM)
   --screenshot-dir   where F12 writes PNGs (default out/)
@@ -89,6 +89,7 @@ void KeyCallback(GLFWwindow* w, int key, int, int action, int mods) {
     case GLFW_KEY_2: g_app->ui.camera.kind = CameraKind::kTop; break;
     case GLFW_KEY_3: g_app->ui.camera.kind = CameraKind::kOrbit; break;
     case GLFW_KEY_F12: g_app->ui.want_screenshot = true; break;
+    case GLFW_KEY_F1: g_app->ui.show_help = !g_app->ui.show_help; break;
     case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(w, 1); break;
     case GLFW_KEY_Q:
       if (mods & GLFW_MOD_CONTROL) glfwSetWindowShouldClose(w, 1);

@@ -231,12 +231,43 @@ void TyreExplorer(Session& s, const UiState& ui) {
 
 }  // namespace
 
+// F1: every key, over the view, until F1 again.
+void KeyHelp(UiState& ui) {
+  static const char* kKeys[][2] = {
+      {"<- / ->", "driver torque: -> steers right (negative), <- left; held, it ramps to the level"},
+      {"H", "hands off / on"},
+      {"Space", "pause / resume"},
+      {".", "one integration step"},
+      {"R", "reset: the start state and the file's values"},
+      {"1 2 3", "chase, top, orbit camera (orbit: right-drag, wheel zooms)"},
+      {"F12", "screenshot of the window (never overwrites)"},
+      {"F1", "this help"},
+      {"Esc, Ctrl+Q", "quit"}};
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowBgAlpha(0.95f);
+  if (ImGui::Begin("Keys", &ui.show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    if (ImGui::BeginTable("keys", 2)) {
+      for (const auto& k : kKeys) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(k[0]);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(k[1]);
+      }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::End();
+}
+
 void DrawPanels(Session& s, UiState& ui) {
   ControlPanel(s, ui);
   DriverPanel(s, ui);
   StatePanel(s);
   TuningPanel(s, ui);
   if (ui.show_tyres) TyreExplorer(s, ui);
+  if (ui.show_help) KeyHelp(ui);
 }
 
 }  // namespace lksim

@@ -26,7 +26,8 @@ struct UiState {
   float wheel_drag_gain_nmppx = 0.03f; // on-screen wheel: N m per pixel of drag
   std::string message;                 // last status line (screenshot written, errors)
   float fps = 0;
-  float achieved_speed = 0;  // simulated seconds per wall second, smoothed (the real-time factor)
+  float achieved_speed = 0;
+  bool show_help = false;    // F1: the key-help overlay  // simulated seconds per wall second, smoothed (the real-time factor)
 };
 
 void DrawPanels(Session& s, UiState& ui);
