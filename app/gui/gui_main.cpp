@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <set>
+#include <deque>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -95,6 +97,29 @@ void KeyCallback(GLFWwindow* w, int key, int, int action, int mods) {
       if (mods & GLFW_MOD_CONTROL) glfwSetWindowShouldClose(w, 1);
       break;
     default: break;
+  }
+}
+
+// ImGui 1.86 reads keys as held state once per frame, so a press and its
+// release within one frame (a quick Enter in a text field) is lost. Key
+// events queue here and reach ImGui one per key per frame (what 1.87's input
+// queue does); the simulation's keys act at once.
+struct KeyEvent {
+  int key, scancode, action, mods;
+};
+std::deque<KeyEvent> g_key_queue;
+
+void QueuedKeyCallback(GLFWwindow* w, int key, int scancode, int action, int mods) {
+  KeyCallback(w, key, scancode, action, mods);
+  if (g_key_queue.size() < 256) g_key_queue.push_back({key, scancode, action, mods});
+}
+
+void FeedQueuedKeys(GLFWwindow* w) {
+  std::set<int> fed;
+  while (!g_key_queue.empty() && fed.insert(g_key_queue.front().key).second) {
+    const KeyEvent e = g_key_queue.front();
+    g_key_queue.pop_front();
+    ImGui_ImplGlfw_KeyCallback(w, e.key, e.scancode, e.action, e.mods);
   }
 }
 
@@ -186,8 +211,7 @@ int Run(const std::vector<std::string>& args) {
   glfwMakeContextCurrent(win);
   glfwSwapInterval(bench_frames > 0 ? 0 : 1);
   std::cerr << "lksim-gui: GL " << Renderer::GlVersion() << " on " << Renderer::GlRenderer() << "\n";
-  // Our callbacks first: the ImGui backend chains to them.
-  glfwSetKeyCallback(win, KeyCallback);
+  // Our callbacks first: the ImGui backend chains to them (keys: below).
   glfwSetDropCallback(win, DropCallback);
   glfwSetScrollCallback(win, ScrollCallback);
 
@@ -199,6 +223,8 @@ int Run(const std::vector<std::string>& args) {
     ImGui::GetIO().IniFilename = nullptr;
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(win, true);
+    // Keys reach the simulation at once, and ImGui through a queue.
+    glfwSetKeyCallback(win, QueuedKeyCallback);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
     std::vector<double> frame_ms;
@@ -321,6 +347,7 @@ int Run(const std::vector<std::string>& args) {
 
       ImGui::SetCurrentContext(ui_ctx);
       ImGui_ImplOpenGL3_NewFrame();
+      FeedQueuedKeys(win);
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       DrawPanels(*app.session, app.ui);
