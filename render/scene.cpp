@@ -258,7 +258,11 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
     const double mid = 0.5 * (p.vehicle.cg_to_front_axle_m - p.vehicle.cg_to_rear_axle_m);
     const double ra = 0.5 * (p.vehicle.cg_to_front_axle_m + p.vehicle.cg_to_rear_axle_m) + 0.75;
     const double rb = 0.5 * p.vehicle.track_front_m + 0.2;
-    for (const auto& [scale, rgb] : {std::pair<double, const float*>{1.12, kShadowRim}, {1.0, kShadow}}) {
+    const std::pair<double, const float*> layers[2] = {{1.12, kShadowRim}, {1.0, kShadow}};
+    for (const auto& layer : layers) {
+      // Not structured bindings: clang 14 cannot capture them in the lambda below.
+      const double scale = layer.first;
+      const float* rgb = layer.second;
       const float z = scale > 1 ? 0.013f : 0.014f;
       for (int k = 0; k < 24; ++k) {
         auto at = [&](int i) {
