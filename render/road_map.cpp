@@ -133,7 +133,8 @@ void DrawRoadMap(const RoadNetwork& net, int width, int height, const std::strin
   const double want_m = (w / 6) / view.scale;
   const double pow10 = std::pow(10.0, std::floor(std::log10(want_m)));
   const double bar_m = want_m / pow10 >= 5 ? 5 * pow10 : want_m / pow10 >= 2 ? 2 * pow10 : pow10;
-  const float bar_px = static_cast<float>(bar_m * view.scale), bx = w - side - bar_px, by = h - 1.0f * fh;
+  // On the title line, right-aligned: clear of the legend along the bottom.
+  const float bar_px = static_cast<float>(bar_m * view.scale), bx = w - side - bar_px, by = 2.2f * fh;
   dl->AddLine(ImVec2(bx, by), ImVec2(bx + bar_px, by), kText, 3.0f);
   char scale[32];
   std::snprintf(scale, sizeof scale, "%g m", bar_m);

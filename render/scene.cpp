@@ -212,31 +212,33 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
         for (int i : {0, 1, 2, 2, 1, 3}) sc.ground.push_back({q[i].x(), q[i].y(), -0.02f, c[0], c[1], c[2]});
       }
   }
-  // Every lane of every road in view, and its marks, as the road says. A
-  // segment road runs on past its ends as straight tangents.
-  RoadDrawing drawing;
+  // The stretches of road in view, found once for the lanes, marks and posts.
+  // A segment road runs on past its ends as straight tangents.
+  struct Stretch {
+    const NetworkRoad* road;
+    double s0, s1;
+    bool extend;
+  };
+  std::vector<Stretch> in_view;
   const double reach = cam.kind == CameraKind::kTop ? std::hypot(cam.top_view_width_m, cam.top_view_width_m / aspect)
                                                      : 220.0;
   if (!road.ends()) {
-    DrawRoad(road.network().roads.front(), s_lo, s_hi, 1.0, true, &drawing);
+    in_view.push_back({&road.network().roads.front(), s_lo, s_hi, true});
   } else {
     for (const NetworkRoad& r : road.network().roads)
-      for (const auto& [a, b] : RoadRangesNear(r, v.x_m, v.y_m, reach)) DrawRoad(r, a, b, 1.0, false, &drawing);
+      for (const auto& range : RoadRangesNear(r, v.x_m, v.y_m, reach)) in_view.push_back({&r, range.first, range.second, false});
+  }
+  // Every lane and its marks, as the road says; roadside posts every 50 m,
+  // 0.75 m beyond the outermost lane: on a straight they show the speed.
+  RoadDrawing drawing;
+  std::vector<std::pair<double, double>> posts;
+  for (const Stretch& st : in_view) {
+    DrawRoad(*st.road, st.s0, st.s1, 1.0, st.extend, &drawing);
+    const auto more = RoadPosts(*st.road, st.s0, st.s1, 50.0, 0.75, st.extend);
+    posts.insert(posts.end(), more.begin(), more.end());
   }
   for (const LaneQuad& q : drawing.lanes) AddQuad(sc.ground, q.quad, 0.0f, LaneColour(q.type));
   for (const MarkQuad& q : drawing.marks) AddQuad(sc.ground, q.quad, 0.012f, q.yellow ? kYellow : kWhite);
-  // Roadside posts every 50 m, 0.75 m beyond the outermost lane: on a
-  // straight they are what shows the speed.
-  std::vector<std::pair<double, double>> posts;
-  if (!road.ends()) {
-    posts = RoadPosts(road.network().roads.front(), s_lo, s_hi, 50.0, 0.75, true);
-  } else {
-    for (const NetworkRoad& r : road.network().roads)
-      for (const auto& [a, b] : RoadRangesNear(r, v.x_m, v.y_m, reach)) {
-        auto more = RoadPosts(r, a, b, 50.0, 0.75, false);
-        posts.insert(posts.end(), more.begin(), more.end());
-      }
-  }
   for (const auto& [x, y] : posts) Post(sc.ground, static_cast<float>(x), static_cast<float>(y));
   // The LDW cue: the boundary about to be crossed glows amber (red once
   // crossed) beside the car; nothing else changes colour.

@@ -159,7 +159,7 @@ TEST(OpenDriveGeometry, ProjectionAgreesWithBruteForceOnATightCurve) {
     const RoadPoint got = road.Project(x, y, std::max(0.0, s + (i % 2 ? 3.0 : -3.0)));
     EXPECT_NEAR(got.station_m, best_s, 2e-3) << s << " " << t;
     EXPECT_NEAR(got.station_m, s, 1e-7) << s << " " << t;
-    // The lane centre is 1.75 m right of... the reference line here: laneOffset 1.75 centres lane -1 on it.
+    // laneOffset 1.75 centres lane -1 on the reference line, so the offset is t itself.
     EXPECT_NEAR(got.lateral_offset_m, t, 1e-7) << s << " " << t;
   }
 }

@@ -37,6 +37,10 @@ class Reader {
   [[noreturn]] void Fail(const pugi::xml_node& n, const std::string& what) const {
     throw InputError(name_, lines_.LineOf(n.offset_debug()), n.name(), what);
   }
+  // The same, for an element read earlier, by the line it was read from.
+  [[noreturn]] void FailAt(int line, const char* element, const std::string& what) const {
+    throw InputError(name_, line, element, what);
+  }
   int Line(const pugi::xml_node& n) const { return lines_.LineOf(n.offset_debug()); }
 
   // An attribute as text, whitespace trimmed; `required` fails when absent.
@@ -127,6 +131,7 @@ Lane ReadLane(Reader& r, const pugi::xml_node& n, int side) {
   l.type = LaneTypeFromName(l.type_name);
   for (const pugi::xml_node& w : n.children("width")) {
     const Cubic c = ReadCubic(r, w, "sOffset");
+    if (std::fabs(c.a) > 100) r.Fail(w, "lane width beyond 100 m");
     l.width.records.push_back(c);
   }
   SortRecords(l.width);
@@ -134,8 +139,6 @@ Lane ReadLane(Reader& r, const pugi::xml_node& n, int side) {
     if (n.child("border")) r.Ignore("lane border records (lanes given zero width)");
     else r.Fail(n, "lane " + std::to_string(l.id) + " has no <width>");
   }
-  for (const pugi::xml_node& w : n.children("width"))
-    if (std::fabs(r.Number(w, "a", true)) > 100) r.Fail(w, "lane width beyond 100 m");
   for (const pugi::xml_node& m : n.children("roadMark")) {
     RoadMark mk;
     mk.s_offset_m = r.Number(m, "sOffset", false);
@@ -175,12 +178,10 @@ std::vector<Lane> ReadSide(Reader& r, const pugi::xml_node& side_node, int side)
   std::sort(lanes.begin(), lanes.end(), [](const Lane& a, const Lane& b) { return std::abs(a.id) < std::abs(b.id); });
   for (size_t i = 0; i < lanes.size(); ++i) {
     const int want = side * static_cast<int>(i + 1);
-    if (lanes[i].id != want) {
-      const pugi::xml_node bad = side_node.find_child_by_attribute("lane", "id", std::to_string(lanes[i].id).c_str());
-      r.Fail(bad ? bad : side_node, "lane ids on a side must run " + std::to_string(side) + ", " +
-                                        std::to_string(2 * side) + ", .. without gaps: lane " +
-                                        std::to_string(want) + " does not exist");
-    }
+    if (lanes[i].id != want)
+      r.FailAt(lanes[i].line, "lane", "lane ids on a side must run " + std::to_string(side) + ", " +
+                                          std::to_string(2 * side) + ", .. without gaps: lane " +
+                                          std::to_string(want) + " does not exist");
   }
   return lanes;
 }
@@ -317,15 +318,12 @@ NetworkRoad ReadRoad(Reader& r, const pugi::xml_node& n) {
     // Lane links within the road must name lanes that exist.
     for (const std::vector<Lane>* side : {&road.sections[i].left, &road.sections[i].right})
       for (const Lane& l : *side) {
-        const pugi::xml_node ln = section_nodes[i].find_node([&](const pugi::xml_node& x) {
-          return std::string(x.name()) == "lane" && x.attribute("id").as_int(0) == l.id;
-        });
         if (l.has_successor && i + 1 < road.sections.size() && l.successor != 0 &&
             !road.sections[i + 1].Find(l.successor))
-          r.Fail(ln, "lane " + std::to_string(l.id) + "'s successor " + std::to_string(l.successor) +
+          r.FailAt(l.line, "lane", "lane " + std::to_string(l.id) + "'s successor " + std::to_string(l.successor) +
                          " does not exist in the next lane section");
         if (l.has_predecessor && i > 0 && l.predecessor != 0 && !road.sections[i - 1].Find(l.predecessor))
-          r.Fail(ln, "lane " + std::to_string(l.id) + "'s predecessor " + std::to_string(l.predecessor) +
+          r.FailAt(l.line, "lane", "lane " + std::to_string(l.id) + "'s predecessor " + std::to_string(l.predecessor) +
                          " does not exist in the lane section before");
       }
   }
@@ -376,7 +374,7 @@ std::shared_ptr<const RoadNetwork> ParseOpenDrive(const std::string& text, const
           const bool has = link == &road.predecessor ? l.has_predecessor : l.has_successor;
           const int id = link == &road.predecessor ? l.predecessor : l.successor;
           if (has && id != 0 && !there.Find(id))
-            throw InputError(name, l.line, "lane",
+            r.FailAt(l.line, "lane",
                              "lane " + std::to_string(l.id) + " of road '" + road.id + "' links to lane " +
                                  std::to_string(id) + " of road '" + other->id + "', which does not exist");
         }
@@ -386,6 +384,13 @@ std::shared_ptr<const RoadNetwork> ParseOpenDrive(const std::string& text, const
     if (root.child(part)) r.Ignore(std::string(part) + " elements");
   net->ignored = r.ignored();
   return net;
+}
+
+std::string IgnoredWarning(const RoadNetwork& net) {
+  if (net.ignored.empty()) return "";
+  std::string w = net.file + ": reads past";
+  for (size_t i = 0; i < net.ignored.size(); ++i) w.append(i ? ", " : " ").append(net.ignored[i]);
+  return w + " (see docs/opendrive.md)";
 }
 
 std::shared_ptr<const RoadNetwork> LoadOpenDrive(const std::string& path) {

@@ -17,6 +17,10 @@ namespace lksim {
 // Parses the text of an OpenDRIVE file; `name` is how messages name it.
 std::shared_ptr<const RoadNetwork> ParseOpenDrive(const std::string& text, const std::string& name);
 
+// The one warning for what a file uses that lksim reads past
+// ("FILE: reads past objects, signals (see docs/opendrive.md)"); empty if nothing.
+std::string IgnoredWarning(const RoadNetwork& net);
+
 // Reads and parses `path` (a file on disk, or a shipped asset).
 std::shared_ptr<const RoadNetwork> LoadOpenDrive(const std::string& path);
 

@@ -301,12 +301,7 @@ Scenario ReadScenario(const Json& doc, const SourceText& src) {
   const JsonReader road = r.Object("road");
   p.friction = road.Number("friction", Range::Closed(0, 1.5));
   p.road = ReadRoad(road, src, p.vehicle);
-  if (!p.road.network().ignored.empty()) {
-    std::string w = p.road.network().file + ": reads past";
-    for (size_t i = 0; i < p.road.network().ignored.size(); ++i)
-      w.append(i ? ", " : " ").append(p.road.network().ignored[i]);
-    sc.warnings.push_back(w + " (see docs/opendrive.md)");
-  }
+  if (const std::string w = IgnoredWarning(p.road.network()); !w.empty()) sc.warnings.push_back(w);
   road.Finish();
 
   // EPS parameters: the shipped column EPS unless the scenario names another.

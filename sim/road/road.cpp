@@ -201,7 +201,6 @@ Road::Road(std::shared_ptr<const RoadNetwork> network, const std::string& road_i
 
 void Road::BuildRoute(const NetworkRoad* road, int lane, double start_s) {
   bool reversed = lane > 0;
-  const int dir0 = reversed ? -1 : 1;
   int sec = road->SectionIndexAt(start_s);
   double station = 0;
   bool first = true;
@@ -261,7 +260,6 @@ void Road::BuildRoute(const NetworkRoad* road, int lane, double start_s) {
     }
     road = next, lane = next_lane, reversed = link.at_end, sec = entry;
   }
-  (void)dir0;
   length_m_ = station;
 }
 
