@@ -36,7 +36,8 @@ install(TARGETS lksim_gfx LIBRARY DESTINATION lib/lksim)
 
 # The window app: GLFW + libGL, never OSMesa. Its session and panels are a
 # library of their own, so the tests can run the panel logic headless.
-add_library(lksim_gui_logic STATIC gui/session.cpp gui/panels.cpp)
+add_library(lksim_gui_logic STATIC gui/session.cpp gui/panels.cpp gui/tyre_explorer.cpp gui/dock_layout.cpp
+            gui/layout_report.cpp)
 target_include_directories(lksim_gui_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 target_link_libraries(lksim_gui_logic PUBLIC lksim_app_common lksim_render)
 

@@ -68,14 +68,19 @@ void DrawPlot(ImDrawList* dl, ImVec2 min, ImVec2 max, const PlotSpec& s, float f
   dl->PopClipRect();
   // Title, unit, legend.
   dl->AddText(nullptr, fh, ImVec2(min.x + 0.5f * fh, min.y + 0.2f * fh), text, s.title.c_str());
-  // The legend sits right of the title, or on the next line when they would meet.
+  // The legend sits right of the title, or on the next line when they would
+  // meet; entries that still do not fit the plot's width wrap to more lines.
   float legend_w = 0;
   for (const auto& ser : s.series) legend_w += ImGui::CalcTextSize(ser.label.c_str()).x * fs + 1.0f * fh;
   const float title_end = min.x + 0.5f * fh + ImGui::CalcTextSize(s.title.c_str()).x * fs;
-  const float ly = title_end + 0.5f * fh > max.x - 0.6f * fh - legend_w ? p0.y + 0.1f * fh : min.y + 0.2f * fh;
+  float ly = title_end + 0.5f * fh > max.x - 0.6f * fh - legend_w ? p0.y + 0.1f * fh : min.y + 0.2f * fh;
   float lx = max.x - 0.6f * fh;
   for (auto it = s.series.rbegin(); it != s.series.rend(); ++it) {
     const float w = ImGui::CalcTextSize(it->label.c_str()).x * fs;
+    if (lx - w < p0.x && lx < max.x - 0.6f * fh) {
+      lx = max.x - 0.6f * fh;
+      ly += fh;
+    }
     lx -= w;
     dl->AddText(nullptr, fh, ImVec2(lx, ly), it->color, it->label.c_str());
     lx -= 1.0f * fh;

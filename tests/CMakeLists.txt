@@ -35,6 +35,9 @@ set_tests_properties(GuiSmoke.RealWindowUnderXvfb PROPERTIES TIMEOUT 120)
 # The window's --record/--quit-at: an MP4 in simulated time, frames counted.
 add_test(NAME GuiRecord.FramesInSimulatedTime COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_record.sh $<TARGET_FILE:lksim-gui>)
 set_tests_properties(GuiRecord.FramesInSimulatedTime PROPERTIES TIMEOUT 180)
+# The docked layout of the real window at three sizes (tests/gui_layout.sh).
+add_test(NAME GuiLayout.ColumnsTileTheWindow COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_layout.sh $<TARGET_FILE:lksim-gui>)
+set_tests_properties(GuiLayout.ColumnsTileTheWindow PROPERTIES TIMEOUT 180)
 
 # A 10-minute render counted frame by frame (label "long": skipped under sanitizers).
 add_test(NAME LongRender.TenMinutesOfVideo COMMAND ${CMAKE_SOURCE_DIR}/tests/long_render.sh $<TARGET_FILE:lksim>)

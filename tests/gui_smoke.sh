@@ -6,7 +6,10 @@
 #  3. a screenshot (F12) shows the road and the HUD, not a blank frame;
 #  4. the window survives a resize to 1x1 and back, an unmap/map (minimise:
 #     a zero-size framebuffer) and losing and regaining focus;
-#  5. SIGTERM ends the app with the log complete (every row whole).
+#  5. SIGTERM ends the app with the log complete (every row whole);
+#  6. each screenshot is announced (a notice, also on stderr);
+#  7. Tab hides the left column and Shift+Tab the right one: the view then
+#     fills the window (the layout the window reports at exit).
 set -euo pipefail
 gui=$1
 lksim=$2
@@ -34,7 +37,7 @@ work=$2
 # suppression can name. ASan's memory-error checks and UBSan stay on, and the
 # window's own logic (session, panels) is leak-checked in lksim_tests.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
-"$gui" "$work/scenario.json" --log "$work/log.csv" --screenshot-dir "$work" 2>"$work/stderr" &
+"$gui" "$work/scenario.json" --log "$work/log.csv" --screenshot-dir "$work" --layout-json "$work/layout.json" 2>"$work/stderr" &
 pid=$!
 # The title names the scenario.
 wid=$(xdotool search --sync --onlyvisible --name '^lksim - scenario$' | head -1)
@@ -57,6 +60,8 @@ sleep 1.0
 xdotool key space; sleep 0.3
 xdotool key F12; sleep 0.6
 xdotool key F12; sleep 0.6
+xdotool key Tab; sleep 0.3
+xdotool key shift+Tab; sleep 0.5
 kill -TERM "$pid"
 wait "$pid"
 INNER
@@ -83,6 +88,16 @@ assert late and all(r["mode"] != "assist" for r in late), "the mode did not leav
 print(f"log: {len(rows)} rows, push until {t_push_end:.2f} s, then {late[-1]['mode']}")
 PY
 
+saved=$(grep -c "lksim-gui: saved $work/lksim_screenshot_" "$work/stderr" || true)
+[ "$saved" -ge 3 ] || { echo "gui_smoke: $saved screenshot notices for three F12 presses" >&2; cat "$work/stderr" >&2; exit 1; }
+python3 - "$work/layout.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+columns = [w["name"] for w in d["windows"] if not w["overlay"]]
+assert not columns, f"Tab, Shift+Tab left columns drawn: {columns}"
+assert d["view"] == [0, 0] + d["display"], f"the view {d['view']} does not fill the window {d['display']}"
+print("Tab and Shift+Tab hid both columns: the view fills the window")
+PY
 shot=$(ls "$work"/lksim_screenshot_*.png | head -1)
 shots=$(ls "$work"/lksim_screenshot_*.png | wc -l)
 [ "$shots" -ge 3 ] || { echo "gui_smoke: F12 three times gave $shots screenshot files (one overwrote another)" >&2; exit 1; }

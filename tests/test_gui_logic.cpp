@@ -168,17 +168,25 @@ TEST(Panels, RunHeadlessAndLeaveTheModelAlone) {
   EXPECT_TRUE(ui.load_request.empty());
 }
 
-// A real click (mouse down, up) on the "hands off (H)" checkbox toggles it.
+const PanelRect* FindPanel(const UiState& ui, const std::string& name) {
+  for (const PanelRect& p : ui.panels)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+// A real click (mouse down, up) on the "hands off (H)" checkbox, the Driver
+// section's first line, toggles it.
 TEST(Panels, ClickingHandsOffTogglesIt) {
   NullImGui im;
   Session s = MakeSession();
   UiState ui;
   im.Frame(s, ui);
   im.Frame(s, ui);  // windows laid out
-  ImGuiWindow* w = ImGui::FindWindowByName("Driver");
-  ASSERT_NE(w, nullptr);
+  const PanelRect* driver = FindPanel(ui, "Driver");
+  ASSERT_NE(driver, nullptr);
+  ASSERT_TRUE(driver->open);
   const ImGuiStyle& st = ImGui::GetStyle();
-  const ImVec2 box(w->Pos.x + st.WindowPadding.x + 6, w->Pos.y + w->TitleBarHeight() + st.WindowPadding.y + 6);
+  const ImVec2 box(driver->rect.x0 + st.WindowPadding.x + 6, driver->body_y0 + 6);
   ImGuiIO& io = ImGui::GetIO();
   io.MousePos = box;
   io.MouseDown[0] = true;
@@ -187,6 +195,110 @@ TEST(Panels, ClickingHandsOffTogglesIt) {
   im.Frame(s, ui);
   EXPECT_TRUE(s.input.hands_off);
   EXPECT_EQ(s.DriverTorque(), 0.0);
+}
+
+// The docked layout at the sizes the issue names and the smallest it
+// supports, every section open: the columns and the view tile the window
+// without overlap, each column's contents fit its width (a wider content
+// means a cut label), and the sections follow one another without overlap.
+// The same check runs on the real window under Xvfb (tests/gui_layout.sh).
+class DockedLayout : public ::testing::TestWithParam<std::pair<int, int>> {};
+
+TEST_P(DockedLayout, TilesTheWindowAndCutsNoLabel) {
+  const auto [w, h] = GetParam();
+  NullImGui im;
+  ImGui::GetIO().DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
+  Session s = MakeSession();
+  UiState ui;
+  ui.panels_start_open = true;
+  ui.scenarios = {"assets/scenarios/paper_case1_straight.json"};
+  for (int i = 0; i < 3; ++i) im.Frame(s, ui);  // contents measured from the frame before
+  const PixelRect window{0, 0, static_cast<float>(w), static_cast<float>(h)};
+  const DockLayout& d = ui.layout;
+  for (const PixelRect* r : {&d.left, &d.right, &d.view}) EXPECT_TRUE(r->Inside(window));
+  EXPECT_FALSE(d.left.Overlaps(d.view));
+  EXPECT_FALSE(d.right.Overlaps(d.view));
+  EXPECT_FALSE(d.left.Overlaps(d.right));
+  EXPECT_GE(d.left.width(), kMinColumnWidthPx);
+  EXPECT_GE(d.view.width(), w / 3.0f);
+  for (const char* name : {"Left column", "Right column"}) {
+    const ImGuiWindow* col = ImGui::FindWindowByName(name);
+    ASSERT_NE(col, nullptr) << name;
+    const PixelRect r{col->Pos.x, col->Pos.y, col->Pos.x + col->Size.x, col->Pos.y + col->Size.y};
+    EXPECT_TRUE(r.Inside(window)) << name;
+    EXPECT_FALSE(r.Overlaps(d.view)) << name;
+    EXPECT_LE(col->ContentSize.x, col->ContentRegionRect.GetWidth() + 0.5f) << name << " is cut at " << w << "x" << h;
+  }
+  ASSERT_EQ(ui.panels.size(), 5u);
+  for (size_t i = 0; i < ui.panels.size(); ++i) {
+    EXPECT_TRUE(ui.panels[i].open) << ui.panels[i].name;
+    for (size_t j = i + 1; j < ui.panels.size(); ++j)
+      EXPECT_FALSE(ui.panels[i].rect.Overlaps(ui.panels[j].rect)) << ui.panels[i].name << " / " << ui.panels[j].name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, DockedLayout,
+                         ::testing::Values(std::pair{1024, 640}, std::pair{1280, 800}, std::pair{1920, 1080}));
+
+// A column that does not fit scrolls: at 1024x640 with every section open the
+// right column's contents are taller than the window, and the wheel over it
+// scrolls it.
+TEST(Panels, AColumnThatDoesNotFitScrolls) {
+  NullImGui im;
+  ImGui::GetIO().DisplaySize = ImVec2(1024, 640);
+  Session s = MakeSession();
+  UiState ui;
+  ui.panels_start_open = true;
+  for (int i = 0; i < 3; ++i) im.Frame(s, ui);
+  ImGuiWindow* right = ImGui::FindWindowByName("Right column");
+  ASSERT_NE(right, nullptr);
+  ASSERT_GT(right->ScrollMax.y, 0);
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = ImVec2(ui.layout.right.x0 + 50, 300);
+  io.MouseWheel = -3;
+  im.Frame(s, ui);
+  io.MouseWheel = 0;
+  im.Frame(s, ui);
+  EXPECT_GT(right->Scroll.y, 0);
+}
+
+// Tab and Shift+Tab hide a column; the view takes its space.
+TEST(Panels, HiddenColumnsGiveTheViewTheirSpace) {
+  const DockLayout both = ComputeDockLayout(1280, 800, true, true);
+  const DockLayout none = ComputeDockLayout(1280, 800, false, false);
+  const DockLayout left = ComputeDockLayout(1280, 800, true, false);
+  EXPECT_EQ(none.view.x0, 0);
+  EXPECT_EQ(none.view.x1, 1280);
+  EXPECT_EQ(left.view.x0, both.view.x0);
+  EXPECT_EQ(left.view.x1, 1280);
+  EXPECT_EQ(left.right.width(), 0);
+  NullImGui im;
+  Session s = MakeSession();
+  UiState ui;
+  ui.show_left = false;
+  im.Frame(s, ui);
+  im.Frame(s, ui);
+  const ImGuiWindow* w = ImGui::FindWindowByName("Left column");
+  EXPECT_TRUE(w == nullptr || !w->Active);
+  for (const PanelRect& p : ui.panels) EXPECT_FALSE(p.left_column) << p.name;
+}
+
+// A notice shows for kNoticeSeconds and is gone after.
+TEST(Panels, NoticesShowAndExpire) {
+  NullImGui im;
+  Session s = MakeSession();
+  UiState ui;
+  Notify(ui, "saved out/lksim_screenshot_001.00.png");
+  EXPECT_EQ(ui.message, "saved out/lksim_screenshot_001.00.png");
+  im.Frame(s, ui);
+  const ImGuiWindow* w = ImGui::FindWindowByName("Notices");
+  ASSERT_NE(w, nullptr);
+  EXPECT_TRUE(w->Active);
+  const int frames = static_cast<int>(kNoticeSeconds * 60) + 5;
+  for (int i = 0; i < frames; ++i) im.Frame(s, ui);
+  EXPECT_TRUE(ui.notices.empty());
+  EXPECT_FALSE(ImGui::FindWindowByName("Notices")->Active);
+  EXPECT_EQ(ui.message, "saved out/lksim_screenshot_001.00.png");  // the status line keeps it
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <set>
 #include <deque>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -39,20 +40,26 @@ std::atomic<bool> g_quit{false};
 void OnSignal(int) { g_quit = true; }
 
 const char* kHelp = R"(usage: lksim-gui [SCENARIO] [--log FILE] [--size WxH] [--screenshot-dir DIR] [--bench-frames N]
-                 [--record FILE.mp4] [--quit-at T] [--speed X]
+                 [--record FILE.mp4] [--quit-at T] [--speed X] [--open-panels] [--hide-panels]
+                 [--layout-json FILE]
 
 The interactive lane keeping simulator (docs/user-guide.md). Default scenario:
 paper_case1_straight; drop a scenario file on the window to load it.
 Keys: <- / -> driver torque (-> steers right: negative), H hands off, Space pause, . step,
-R reset, 1 2 3 cameras, F12 screenshot, F1 key help, Esc or Ctrl+Q quit.
+R reset, 1 2 3 cameras, Tab / Shift+Tab hide the left / right column, F12 screenshot,
+F1 key help, Esc or Ctrl+Q quit.
   --log FILE         the same CSV as lksim run, flushed row by row, complete
                      however the app ends (window closed, SIGINT, SIGTERM)
   --screenshot-dir   where F12 writes PNGs (default out/)
-  --open-panels      start with the Tuning panel and the tyre explorer open
+  --open-panels      start with the Tuning section and the tyre explorer open
+  --hide-panels      start with both columns hidden (the view fills the window)
+  --layout-json FILE at exit, write the last frame's panel rectangles (window
+                     pixels) as JSON: what the layout test checks
   --bench-frames N   draw N frames as fast as possible (all panels open), print
                      frame-time statistics as JSON, and exit
   --record FILE.mp4  record from launch (as the Record button does): 30 frames
-                     per simulated second, whatever the window's frame rate
+                     per simulated second, whatever the window's frame rate,
+                     at the size of the 3D view when the recording starts
   --quit-at T        quit cleanly once the simulated time reaches T s (or the
                      run pauses at its end), the recording finished
   --speed X          start at X times real time (0.1-10, the speed slider)
@@ -66,9 +73,16 @@ struct App {
   double next_video_time = 0;
   std::string record_path;  // --record; else screenshot_dir/lksim_recording.mp4
   double quit_at_s = -1;    // --quit-at
+  int video_w = 0, video_h = 0;  // the recording's frame size, fixed at its start
 };
 
 App* g_app = nullptr;
+
+// A notice on screen (and the status line), also on stderr for scripted runs.
+void Say(App& app, const std::string& text, bool error = false) {
+  Notify(app.ui, text, error);
+  std::cerr << "lksim-gui: " << text << "\n";
+}
 
 void KeyCallback(GLFWwindow* w, int key, int, int action, int mods) {
   if (!g_app || (ImGui::GetCurrentContext() && ImGui::GetIO().WantTextInput)) return;
@@ -92,6 +106,10 @@ void KeyCallback(GLFWwindow* w, int key, int, int action, int mods) {
     case GLFW_KEY_3: g_app->ui.camera.kind = CameraKind::kOrbit; break;
     case GLFW_KEY_F12: g_app->ui.want_screenshot = true; break;
     case GLFW_KEY_F1: g_app->ui.show_help = !g_app->ui.show_help; break;
+    case GLFW_KEY_TAB:
+      if (mods & GLFW_MOD_SHIFT) g_app->ui.show_right = !g_app->ui.show_right;
+      else g_app->ui.show_left = !g_app->ui.show_left;
+      break;
     case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(w, 1); break;
     case GLFW_KEY_Q:
       if (mods & GLFW_MOD_CONTROL) glfwSetWindowShouldClose(w, 1);
@@ -162,8 +180,10 @@ Image ReadWindow(int w, int h) {
 }
 
 int Run(const std::vector<std::string>& args) {
-  const CliArgs a(args, {"--log", "--size", "--screenshot-dir", "--bench-frames", "--record", "--quit-at", "--speed"},
-                  {"--help", "--open-panels"});
+  const CliArgs a(args,
+                  {"--log", "--size", "--screenshot-dir", "--bench-frames", "--record", "--quit-at", "--speed",
+                   "--layout-json"},
+                  {"--help", "--open-panels", "--hide-panels"});
   if (a.Has("--help")) {
     std::cout << kHelp;
     return 0;
@@ -181,6 +201,8 @@ int Run(const std::vector<std::string>& args) {
   const long bench_frames = a.Integer("--bench-frames", 0);
   App app;
   app.ui.panels_start_open = bench_frames > 0 || a.Has("--open-panels");  // the benchmark draws everything
+  app.ui.show_left = app.ui.show_right = !a.Has("--hide-panels");
+  const std::string layout_json = a.Value("--layout-json").value_or("");
   g_app = &app;
   app.screenshot_dir = a.Value("--screenshot-dir").value_or("out");
   app.record_path = a.Value("--record").value_or("");
@@ -231,6 +253,7 @@ int Run(const std::vector<std::string>& args) {
     auto last = std::chrono::steady_clock::now();
     double orbit_x = 0, orbit_y = 0;
     long frames = 0;
+    std::string last_halt;
     while (!glfwWindowShouldClose(win) && !g_quit) {
       ImGui::SetCurrentContext(ui_ctx);  // callbacks during polling use the UI context
       glfwPollEvents();
@@ -243,10 +266,10 @@ int Run(const std::vector<std::string>& args) {
       if (!app.ui.load_request.empty()) {
         try {
           app.session->Load(LoadScenario(app.ui.load_request));
-          app.ui.message = "loaded " + app.ui.load_request;
+          Say(app, "loaded " + app.ui.load_request);
           glfwSetWindowTitle(win, ("lksim - " + app.session->scenario().name).c_str());
         } catch (const std::exception& e) {
-          app.ui.message = std::string("cannot load: ") + e.what();
+          Say(app, std::string("cannot load: ") + e.what(), true);
         }
         app.ui.load_request.clear();
       }
@@ -268,28 +291,26 @@ int Run(const std::vector<std::string>& args) {
       if (wall_dt > 0)
         app.ui.achieved_speed = static_cast<float>(0.9 * app.ui.achieved_speed +
                                                    0.1 * (app.session->state().time_s - sim_before) / wall_dt);
-      if (!app.session->halted().empty())
-        app.ui.message = "stopped: " + app.session->halted() + " (R restarts, Back 2 s rewinds)";
+      // A new stop (the scenario's end, the road's end, a non-finite state): one notice.
+      if (app.session->halted() != last_halt) {
+        last_halt = app.session->halted();
+        if (!last_halt.empty()) Say(app, "stopped: " + last_halt + " (R restarts, Back 2 s rewinds)");
+      }
 
-      int fw = 0, fh = 0;
+      int fw = 0, fh = 0, ww = 0, wh = 0;
       glfwGetFramebufferSize(win, &fw, &fh);
-      if (fw < 2 || fh < 2) {  // minimised: nothing to draw
+      glfwGetWindowSize(win, &ww, &wh);
+      if (fw < 2 || fh < 2 || ww < 1 || wh < 1) {  // minimised: nothing to draw
         glfwWaitEventsTimeout(0.05);
         continue;
       }
-      FrameInput fi;
-      fi.params = &app.session->params();
-      fi.history = &app.session->History();
-      fi.trail = TrailOf(app.session->History());
-      fi.camera = app.ui.camera;
-      fi.camera.width_px = fw;
-      fi.camera.height_px = fh;
-      ComposeFrame(renderer, hud, fi);
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer.framebuffer());
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-      glBlitFramebuffer(0, 0, fw, fh, 0, 0, fw, fh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      glViewport(0, 0, fw, fh);
+      // The 3D view is the space between the columns: the layout DrawPanels
+      // uses, in framebuffer pixels (they differ from window pixels on HiDPI).
+      const DockLayout dock = ComputeDockLayout(static_cast<float>(ww), static_cast<float>(wh), app.ui.show_left,
+                                                app.ui.show_right);
+      const float to_fb = static_cast<float>(fw) / static_cast<float>(ww);
+      const int vx0 = static_cast<int>(std::lround(dock.view.x0 * to_fb));
+      const int vw = std::max(2, static_cast<int>(std::lround(dock.view.x1 * to_fb)) - vx0);
 
       // Recording: the 3D view with the HUD, one frame per 1/30 s of sim time.
       if (app.ui.want_record_toggle) {
@@ -298,49 +319,72 @@ int Run(const std::vector<std::string>& args) {
           if (app.video) {
             app.video->Finish();
             app.video.reset();
-            app.ui.message = "video written";
+            Say(app, "recording finished");
           } else {
             std::string path = app.record_path;
             if (path.empty()) {
               std::filesystem::create_directories(app.screenshot_dir);
               path = app.screenshot_dir + "/lksim_recording.mp4";
             }
-            app.video = std::make_unique<VideoWriter>(path, fw - fw % 2, fh - fh % 2, 30);
-            app.ui.message = "recording to " + path;
+            app.video_w = vw - vw % 2;  // the encoder needs even sizes
+            app.video_h = fh - fh % 2;
+            app.video = std::make_unique<VideoWriter>(path, app.video_w, app.video_h, 30);
+            Say(app, "recording to " + path);
             app.next_video_time = app.session->state().time_s;
           }
         } catch (const std::exception& e) {
           app.video.reset();
-          app.ui.message = e.what();
+          Say(app, e.what(), true);
         }
         app.ui.recording = static_cast<bool>(app.video);
       }
+      // While recording, frames keep the video's size (a column shown or
+      // hidden meanwhile): the view shows them scaled to fit.
+      const int rw = app.video ? app.video_w : vw, rh = app.video ? app.video_h : fh;
+      FrameInput fi;
+      fi.params = &app.session->params();
+      fi.history = &app.session->History();
+      fi.trail = TrailOf(app.session->History());
+      fi.camera = app.ui.camera;
+      fi.camera.width_px = rw;
+      fi.camera.height_px = rh;
+      ComposeFrame(renderer, hud, fi);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, fw, fh);
+      glClearColor(0.06f, 0.06f, 0.07f, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+      const double fit = std::min(static_cast<double>(vw) / rw, static_cast<double>(fh) / rh);
+      const int dw = static_cast<int>(std::lround(rw * fit)), dh = static_cast<int>(std::lround(rh * fit));
+      const int dx0 = vx0 + (vw - dw) / 2, dy0 = (fh - dh) / 2;
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer.framebuffer());
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+      glBlitFramebuffer(0, 0, rw, rh, dx0, dy0, dx0 + dw, dy0 + dh, GL_COLOR_BUFFER_BIT,
+                        dw == rw && dh == rh ? GL_NEAREST : GL_LINEAR);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
       // In simulated time: as many frames as 1/30 s steps passed since the
       // last one (repeated when the window draws slower than 30 fps, none
       // when faster), never past --quit-at.
       const double video_until = app.quit_at_s >= 0 ? std::min(app.session->state().time_s, app.quit_at_s + 1e-9)
                                                      : app.session->state().time_s;
       if (app.video && video_until >= app.next_video_time - 1e-9) {
-        Image img = renderer.ReadPixels();
-        if (img.width % 2 || img.height % 2) {  // the encoder needs even sizes: crop
-          Image c{img.width - img.width % 2, img.height - img.height % 2, {}};
-          for (int y = 0; y < c.height; ++y)
-            c.rgba.insert(c.rgba.end(), img.rgba.begin() + 4L * y * img.width, img.rgba.begin() + 4L * (y * img.width + c.width));
-          img = c;
-        }
+        const Image img = renderer.ReadPixels();
         try {
           for (; app.video && video_until >= app.next_video_time - 1e-9; app.next_video_time += 1.0 / 30)
             app.video->Write(img);
         } catch (const std::exception& e) {
           app.video.reset();
           app.ui.recording = false;
-          app.ui.message = e.what();
+          Say(app, e.what(), true);
         }
       }
       // --quit-at: at T, or when the run pauses at its end before T.
       if (app.quit_at_s >= 0 && (app.session->state().time_s >= app.quit_at_s - 1e-9 ||
                                  (app.session->paused && !app.session->halted().empty()))) {
-        if (app.video) app.video->Finish();
+        if (app.video) {
+          app.video->Finish();
+          Say(app, "recording finished");
+        }
         app.video.reset();
         glfwSetWindowShouldClose(win, 1);
       }
@@ -363,16 +407,23 @@ int Run(const std::vector<std::string>& args) {
           std::snprintf(name, sizeof name, "/lksim_screenshot_%06.2f_%d.png", app.session->state().time_s, k);
         try {
           WriteFileAtomically(app.screenshot_dir + name, EncodePng(ReadWindow(fw, fh)));
-          app.ui.message = "saved " + app.screenshot_dir + name;
+          Say(app, "saved " + app.screenshot_dir + name);
         } catch (const std::exception& e) {
-          app.ui.message = e.what();
+          Say(app, e.what(), true);
         }
       }
       glfwSwapBuffers(win);
       ++frames;
       if (bench_frames > 0 && frames >= bench_frames) break;
     }
-    if (app.video) app.video->Finish();
+    if (app.video) {
+      app.video->Finish();
+      std::cerr << "lksim-gui: recording finished\n";
+    }
+    if (!layout_json.empty()) {
+      ImGui::SetCurrentContext(ui_ctx);
+      WriteFileAtomically(layout_json, LayoutReportJson(app.ui));
+    }
     if (bench_frames > 0 && !frame_ms.empty()) {
       std::vector<double> sorted = frame_ms;
       std::sort(sorted.begin(), sorted.end());

@@ -1,22 +1,46 @@
 #pragma once
-// The window's ImGui panels. They read and write the Session and this
-// UiState only; ImGui itself keeps no model state. No GL here: the panel
-// logic runs headless in the tests on ImGui's null pattern.
+// The window's ImGui panels, docked in two side columns (dock_layout.h).
+// They read and write the Session and this UiState only; ImGui itself keeps
+// no model state. No GL here: the panel logic runs headless in the tests on
+// ImGui's null pattern.
+#include <deque>
 #include <string>
 #include <vector>
 
+#include "dock_layout.h"
 #include "render/scene.h"
 #include "session.h"
 
 namespace lksim {
+
+// A short on-screen confirmation (screenshot written, recording started or
+// finished, scenario loaded), shown over the view's bottom left for
+// kNoticeSeconds of wall time and then gone.
+struct Notice {
+  std::string text;
+  bool error = false;
+  double shown_at_s = -1;  // ImGui time when first drawn (-1: not yet)
+};
+constexpr double kNoticeSeconds = 3.0;
+
+// One section of a column as drawn this frame, in window pixels: the part of
+// it that is visible (a column scrolls), and the y where its body starts.
+struct PanelRect {
+  std::string name;
+  bool left_column = true;
+  bool open = false;
+  PixelRect rect;
+  float body_y0 = 0;
+};
 
 struct UiState {
   CameraSpec camera;
   std::vector<std::string> scenarios;  // the picker's entries
   int scenario_index = -1;
   std::string load_request;            // set by the picker or a dropped file: the main loop loads it
-  bool show_tyres = true;
-  bool panels_start_open = false;      // Tuning and the tyre explorer start collapsed, so the road shows
+  bool panels_start_open = false;      // Tuning and the tyre explorer start collapsed
+  bool show_left = true;               // Tab: the left column (simulation, driver)
+  bool show_right = true;              // Shift+Tab: the right column (state, tuning, tyres)
   bool want_screenshot = false;
   bool recording = false;
   bool want_record_toggle = false;
@@ -24,12 +48,23 @@ struct UiState {
   float joystick_dead_zone = 0.05f;
   float joystick_gain_nm = 5.0f;       // N m at full deflection
   float wheel_drag_gain_nmppx = 0.03f; // on-screen wheel: N m per pixel of drag
-  std::string message;                 // last status line (screenshot written, errors)
+  std::string message;                 // the last notice, kept in the Simulation panel
+  std::deque<Notice> notices;          // on screen now (oldest first)
   float fps = 0;
-  float achieved_speed = 0;
-  bool show_help = false;    // F1: the key-help overlay  // simulated seconds per wall second, smoothed (the real-time factor)
+  float achieved_speed = 0;            // simulated seconds per wall second, smoothed (the real-time factor)
+  bool show_help = false;              // F1: the key-help overlay
+  // Written by DrawPanels each frame, for the main loop and the layout checks.
+  DockLayout layout;
+  std::vector<PanelRect> panels;
 };
 
+// Sets the status message and queues a notice for it.
+void Notify(UiState& ui, std::string text, bool error = false);
+
 void DrawPanels(Session& s, UiState& ui);
+
+// The frame's ImGui windows and sections as JSON (window pixels): what the
+// layout test checks for overlap, bounds and cut labels.
+std::string LayoutReportJson(const UiState& ui);
 
 }  // namespace lksim
