@@ -43,6 +43,9 @@ numbered PNG sequence (DIR/frame_00000.png, ...).
   --top-width M       top view: metres across the image (default 60)
   --fps N             video and frames: frames per simulated second (default 30)
   --no-hud            the 3D view alone
+  --msaa N            anti-aliasing samples per pixel: 0 (off), 2, 4 or 8
+                      (default 0: on llvmpipe 4 samples cost 1.8x the
+                      frame time; docs/rendering.md)
   --set PATH=VALUE    scenario overrides, as for lksim run
 Files appear whole or not at all. A blank frame or an unusable GL context is
 an error. SIGINT or SIGTERM stops a render between frames: a partial video is
@@ -71,7 +74,8 @@ std::string ScenarioPath(const CliArgs& a) {
 }  // namespace
 
 int CmdRender(const Args& args) {
-  const CliArgs a(args, {"--png", "--at", "--video", "--frames", "--fps", "--size", "--camera", "--top-width", "--set"},
+  const CliArgs a(args,
+                  {"--png", "--at", "--video", "--frames", "--fps", "--size", "--camera", "--top-width", "--set", "--msaa"},
                   {"--help", "--no-hud"});
   if (a.Has("--help")) {
     std::cout << kRenderHelp;
@@ -106,7 +110,10 @@ int CmdRender(const Args& args) {
   std::unique_ptr<VideoWriter> video;
   if (a.Has("--video")) video = std::make_unique<VideoWriter>(*a.Value("--video"), fi.camera.width_px, fi.camera.height_px, fps);
   if (a.Has("--frames")) std::filesystem::create_directories(*a.Value("--frames"));
+  const long msaa = a.Integer("--msaa", kDefaultMsaaSamples);
+  if (msaa != 0 && msaa != 2 && msaa != 4 && msaa != 8) throw UsageError{"--msaa must be 0, 2, 4 or 8"};
   Offscreen gl(sc.params, fi.camera.width_px, fi.camera.height_px);
+  gl.renderer->SetMsaaSamples(static_cast<int>(msaa));
 
   Runner runner(sc);
   std::vector<Telemetry> history{runner.Observe()};

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <stdexcept>
 
 #include "io/text_source.h"
@@ -106,6 +107,9 @@ Renderer::~Renderer() {
   if (fbo_) glDeleteFramebuffers(1, &fbo_);
   if (color_rb_) glDeleteRenderbuffers(1, &color_rb_);
   if (depth_rb_) glDeleteRenderbuffers(1, &depth_rb_);
+  if (msaa_fbo_) glDeleteFramebuffers(1, &msaa_fbo_);
+  if (msaa_color_rb_) glDeleteRenderbuffers(1, &msaa_color_rb_);
+  if (msaa_depth_rb_) glDeleteRenderbuffers(1, &msaa_depth_rb_);
   glDeleteProgram(mesh_program_);
   glDeleteProgram(flat_program_);
   glDeleteProgram(sky_program_);
@@ -131,6 +135,44 @@ void Renderer::Resize(int w, int h) {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("framebuffer incomplete");
+  AllocateMsaa();
+}
+
+void Renderer::SetMsaaSamples(int samples) {
+  if (samples != 0 && samples != 2 && samples != 4 && samples != 8)
+    throw std::runtime_error("MSAA samples must be 0, 2, 4 or 8");
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  samples = std::min(samples, static_cast<int>(max_samples));
+  if (samples == samples_) return;
+  samples_ = samples;
+  if (fbo_) AllocateMsaa();
+}
+
+void Renderer::AllocateMsaa() {
+  if (samples_ == 0) {
+    if (msaa_fbo_) {
+      glDeleteFramebuffers(1, &msaa_fbo_);
+      glDeleteRenderbuffers(1, &msaa_color_rb_);
+      glDeleteRenderbuffers(1, &msaa_depth_rb_);
+      msaa_fbo_ = msaa_color_rb_ = msaa_depth_rb_ = 0;
+    }
+    return;
+  }
+  if (!msaa_fbo_) {
+    glGenFramebuffers(1, &msaa_fbo_);
+    glGenRenderbuffers(1, &msaa_color_rb_);
+    glGenRenderbuffers(1, &msaa_depth_rb_);
+  }
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_rb_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width_, height_);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_rb_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width_, height_);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_rb_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_rb_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("multisampled framebuffer incomplete");
 }
 
 void Renderer::BindFramebuffer() const {
@@ -139,7 +181,8 @@ void Renderer::BindFramebuffer() const {
 }
 
 void Renderer::Draw(const Scene& scene) {
-  BindFramebuffer();
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_ ? msaa_fbo_ : fbo_);
+  glViewport(0, 0, width_, height_);
   glClearColor(0.62f, 0.76f, 0.92f, 1);  // sky; the scene brings its own grass
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -184,6 +227,12 @@ void Renderer::Draw(const Scene& scene) {
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDepthMask(GL_TRUE);
   glBindVertexArray(0);
+  if (msaa_fbo_) {  // resolve: the samples' mean into the plain FBO
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    BindFramebuffer();
+  }
 }
 
 Image Renderer::ReadPixels() const {

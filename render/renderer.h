@@ -14,6 +14,10 @@
 
 namespace lksim {
 
+// The anti-aliasing both the window and `lksim render` use unless told
+// otherwise (docs/rendering.md: what it costs on llvmpipe).
+constexpr int kDefaultMsaaSamples = 0;
+
 class Renderer {
  public:
   // Throws std::runtime_error when the context is unusable (null
@@ -24,6 +28,12 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   void Resize(int width_px, int height_px);  // (re)creates the FBO
+  // Multisample anti-aliasing of the 3D scene: 0 (off), 2, 4 or 8 samples
+  // per pixel, at most what the GL offers. The scene is drawn into a
+  // multisampled FBO and resolved into the plain one, which the HUD, the
+  // readback and the window's blit then use.
+  void SetMsaaSamples(int samples);
+  int msaa_samples() const { return samples_; }
   void Draw(const Scene& scene);             // clears and draws into the FBO (left bound)
   void BindFramebuffer() const;              // for overlays (the HUD) drawn after Draw
   Image ReadPixels() const;                  // the FBO, top row first
@@ -43,7 +53,10 @@ class Renderer {
   GLuint mesh_program_ = 0, flat_program_ = 0, sky_program_ = 0, sky_vao_ = 0;
   GLuint ground_vao_ = 0, ground_vbo_ = 0;
   std::vector<GpuPart> parts_;
+  void AllocateMsaa();
   GLuint fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;
+  GLuint msaa_fbo_ = 0, msaa_color_rb_ = 0, msaa_depth_rb_ = 0;
+  int samples_ = 0;
   int width_ = 0, height_ = 0;
 };
 

@@ -126,6 +126,44 @@ TEST(RenderPixels, LaneLinesLandWhereTheGeometrySays) {
   EXPECT_GT(grass[1], grass[0] + 30);            // green
 }
 
+// Anti-aliasing against the geometry: in the top view the left edge line is
+// 0.12 m = 2.4 px wide between the shoulder and the asphalt. Without MSAA
+// every pixel across it is shoulder, line or asphalt (2 px of line); with 4
+// samples the two edge pixels take the share of the line they cover, so the
+// coverage-weighted width is the line's 2.4 px, within 0.5 px (each edge's
+// coverage is counted in quarters).
+TEST(RenderPixels, MsaaEdgesCarryTheCoveredShare) {
+  const std::string dir = test::TempDir();
+  for (const char* m : {"0", "4"}) {
+    std::string out;
+    ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --at 0 --camera top --top-width 64 --size 1280x720 "
+                                   "--no-hud --msaa " + m + " --png " + dir + "/top" + m + ".png", &out), 0) << out;
+  }
+  const Image plain = LoadPng(dir + "/top0.png"), msaa = LoadPng(dir + "/top4.png");
+  const int cx = 100, y0 = 318, y1 = 332;  // across the line at row 325, inside the 10 px shoulder
+  const double shoulder = Pixel(plain, cx, y0)[0], asphalt = Pixel(plain, cx, y1)[0];
+  double line = 0;
+  for (int y = y0; y < y1; ++y) line = std::max(line, static_cast<double>(Pixel(plain, cx, y)[0]));
+  auto width_px = [&](const Image& img, int* intermediate) {
+    double w = 0;
+    *intermediate = 0;
+    for (int y = y0; y < y1; ++y) {
+      const double v = Pixel(img, cx, y)[0], ground = y < 325 ? shoulder : asphalt;
+      const double share = (v - ground) / (line - ground);
+      w += share;
+      *intermediate += share > 0.02 && share < 0.98;
+    }
+    return w;
+  };
+  int plain_mid = 0, msaa_mid = 0;
+  EXPECT_NEAR(width_px(plain, &plain_mid), 2.0, 1e-9);
+  EXPECT_EQ(plain_mid, 0) << "without MSAA a pixel is all line or all ground";
+  EXPECT_NEAR(width_px(msaa, &msaa_mid), 2.4, 0.5);
+  EXPECT_GE(msaa_mid, 2) << "MSAA left the line's edges hard";
+  std::string out;
+  EXPECT_EQ(RunCommand(Lksim() + " render --at 0 --msaa 3 --png " + dir + "/x.png", &out), 2) << out;
+}
+
 // The readback's orientation, which the symmetric lane-line check cannot
 // see: in the chase view the sky is at the top of the image and the road at
 // the bottom, and the HUD's charts are on the right.

@@ -41,7 +41,7 @@ void OnSignal(int) { g_quit = true; }
 
 const char* kHelp = R"(usage: lksim-gui [SCENARIO] [--log FILE] [--size WxH] [--screenshot-dir DIR] [--bench-frames N]
                  [--record FILE.mp4] [--quit-at T] [--speed X] [--open-panels] [--hide-panels]
-                 [--layout-json FILE]
+                 [--layout-json FILE] [--msaa N]
 
 The interactive lane keeping simulator (docs/user-guide.md). Default scenario:
 paper_case1_straight; drop a scenario file on the window to load it.
@@ -53,6 +53,8 @@ F1 key help, Esc or Ctrl+Q quit.
   --screenshot-dir   where F12 writes PNGs (default out/)
   --open-panels      start with the Tuning section and the tyre explorer open
   --hide-panels      start with both columns hidden (the view fills the window)
+  --msaa N           anti-aliasing samples per pixel of the 3D view: 0 (off),
+                     2, 4 or 8 (default: the same as lksim render)
   --layout-json FILE at exit, write the last frame's panel rectangles (window
                      pixels) as JSON: what the layout test checks
   --bench-frames N   draw N frames as fast as possible (all panels open), print
@@ -182,7 +184,7 @@ Image ReadWindow(int w, int h) {
 int Run(const std::vector<std::string>& args) {
   const CliArgs a(args,
                   {"--log", "--size", "--screenshot-dir", "--bench-frames", "--record", "--quit-at", "--speed",
-                   "--layout-json"},
+                   "--layout-json", "--msaa"},
                   {"--help", "--open-panels", "--hide-panels"});
   if (a.Has("--help")) {
     std::cout << kHelp;
@@ -203,6 +205,8 @@ int Run(const std::vector<std::string>& args) {
   app.ui.panels_start_open = bench_frames > 0 || a.Has("--open-panels");  // the benchmark draws everything
   app.ui.show_left = app.ui.show_right = !a.Has("--hide-panels");
   const std::string layout_json = a.Value("--layout-json").value_or("");
+  const long msaa = a.Integer("--msaa", kDefaultMsaaSamples);
+  if (msaa != 0 && msaa != 2 && msaa != 4 && msaa != 8) throw UsageError{"--msaa must be 0, 2, 4 or 8"};
   g_app = &app;
   app.screenshot_dir = a.Value("--screenshot-dir").value_or("out");
   app.record_path = a.Value("--record").value_or("");
@@ -239,6 +243,7 @@ int Run(const std::vector<std::string>& args) {
 
   {
     Renderer renderer(LoadVehicleModel("assets/models/compact_car.obj", WheelHubs(app.session->params().vehicle)));
+    renderer.SetMsaaSamples(static_cast<int>(msaa));
     ImGuiLayer hud;  // the HUD's own context, drawn into the FBO as headless
     ImGuiContext* ui_ctx = ImGui::CreateContext();
     ImGui::SetCurrentContext(ui_ctx);
