@@ -67,6 +67,9 @@ Renderer::Renderer(const VehicleModel& model) {
   for (const MeshPart& m : model.parts) {
     GpuPart g;
     g.color = m.color;
+    g.specular = m.specular;
+    g.shininess = m.shininess;
+    g.emissive = m.emissive;
     g.wheel = m.wheel;
     g.count = static_cast<GLsizei>(m.positions.size() / 3);
     std::vector<float> interleaved;
@@ -208,8 +211,10 @@ void Renderer::Draw(const Scene& scene) {
   SetMat4(mesh_program_, "u_view_projection", vp);
   glUniform3f(glGetUniformLocation(mesh_program_, "u_eye"), scene.eye.x(), scene.eye.y(), scene.eye.z());
   for (const GpuPart& g : parts_) {
-    // Paint and glass shine; tyres and rims hardly.
-    glUniform1f(glGetUniformLocation(mesh_program_, "u_shininess"), g.wheel >= 0 ? 8.0f : 40.0f);
+    // Each material's highlight (Ks, Ns); lamps are lit by themselves.
+    glUniform1f(glGetUniformLocation(mesh_program_, "u_shininess"), g.shininess);
+    glUniform1f(glGetUniformLocation(mesh_program_, "u_specular"), g.specular);
+    glUniform1f(glGetUniformLocation(mesh_program_, "u_emissive"), g.emissive ? 1.0f : 0.0f);
     SetMat4(mesh_program_, "u_model", g.wheel >= 0 ? scene.wheel_pose[g.wheel] : scene.body_pose);
     glUniform3f(glGetUniformLocation(mesh_program_, "u_color"), g.color.x(), g.color.y(), g.color.z());
     glBindVertexArray(g.vao);

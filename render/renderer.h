@@ -48,6 +48,8 @@ class Renderer {
     GLuint vao = 0, vbo = 0;
     GLsizei count = 0;
     Vec3f color;
+    float specular = 0.35f, shininess = 40.0f;
+    bool emissive = false;
     int wheel = -1;
   };
   GLuint mesh_program_ = 0, flat_program_ = 0, sky_program_ = 0, sky_vao_ = 0;

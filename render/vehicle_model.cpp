@@ -80,9 +80,18 @@ void Collect(const aiScene* s, const aiNode* node, int wheel, const std::array<V
     const aiMesh* mesh = s->mMeshes[node->mMeshes[m]];
     MeshPart part;
     part.wheel = wheel;
-    aiColor4D kd(0.7f, 0.7f, 0.7f, 1);
-    s->mMaterials[mesh->mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, kd);
+    const aiMaterial* mat = s->mMaterials[mesh->mMaterialIndex];
+    aiColor4D kd(0.7f, 0.7f, 0.7f, 1), ks(0, 0, 0, 1), ke(0, 0, 0, 1);
+    mat->Get(AI_MATKEY_COLOR_DIFFUSE, kd);
     part.color = Vec3f(kd.r, kd.g, kd.b);
+    // Without Ks and Ns the old defaults: paint-like body, dull wheels.
+    if (mat->Get(AI_MATKEY_COLOR_SPECULAR, ks) == aiReturn_SUCCESS && ks.r + ks.g + ks.b > 0)
+      part.specular = std::max({ks.r, ks.g, ks.b});
+    float ns = 0;
+    part.shininess = mat->Get(AI_MATKEY_SHININESS, ns) == aiReturn_SUCCESS && ns > 0 ? std::min(ns, 256.0f)
+                     : wheel >= 0                                                  ? 8.0f
+                                                                                   : 40.0f;
+    part.emissive = mat->Get(AI_MATKEY_COLOR_EMISSIVE, ke) == aiReturn_SUCCESS && ke.r + ke.g + ke.b > 0;
     const Vec3f offset = wheel >= 0 ? hubs[wheel] : Vec3f::Zero();
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];

@@ -13,7 +13,10 @@ namespace lksim {
 struct MeshPart {
   std::vector<float> positions;  // x, y, z per vertex (triangles)
   std::vector<float> normals;
-  Vec3f color{0.7f, 0.7f, 0.7f};
+  Vec3f color{0.7f, 0.7f, 0.7f};  // the material's Kd
+  float specular = 0.35f;          // highlight strength, Ks (its largest channel)
+  float shininess = 40.0f;         // Blinn-Phong exponent, Ns
+  bool emissive = false;           // a lamp (the material has a non-zero Ke): drawn unlit
   int wheel = -1;  // 0..3 for a wheel part (in its hub frame), -1 for the body
 };
 

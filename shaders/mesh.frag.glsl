@@ -6,6 +6,8 @@ in vec3 v_world;
 uniform vec3 u_color;
 uniform vec3 u_eye;
 uniform float u_shininess;
+uniform float u_specular;   // highlight strength (the material's Ks)
+uniform float u_emissive;   // 1: a lamp, its own colour whatever the light
 out vec4 frag_color;
 void main() {
   vec3 n = normalize(v_normal);
@@ -17,6 +19,6 @@ void main() {
   float spec = u_shininess > 0.0 ? pow(max(dot(n, half_vector), 0.0), u_shininess) : 0.0;
   vec3 sky = vec3(0.62, 0.74, 0.92), ground = vec3(0.30, 0.34, 0.26);
   vec3 ambient = mix(ground, sky, 0.5 + 0.5 * n.z) * 0.45;
-  vec3 lit = u_color * (ambient + 0.75 * lambert * vec3(1.0, 0.97, 0.9)) + 0.35 * spec * vec3(1.0);
-  frag_color = vec4(lit, 1.0);
+  vec3 lit = u_color * (ambient + 0.75 * lambert * vec3(1.0, 0.97, 0.9)) + u_specular * spec * vec3(1.0);
+  frag_color = vec4(mix(lit, u_color, u_emissive), 1.0);
 }

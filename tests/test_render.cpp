@@ -12,6 +12,9 @@
 #include "render/image.h"
 #include "render/renderer.h"
 #include "render/scene.h"
+#include "render/vehicle_model.h"
+
+#include <Eigen/Geometry>
 #include "run/runner.h"
 #include "test_helpers.h"
 
@@ -92,6 +95,62 @@ TEST(Scene, VehicleAndWheelsArePlacedFromTheState) {
   EXPECT_NEAR(hubs[0].x(), sc.params.vehicle.cg_to_front_axle_m, 1e-6);
   EXPECT_NEAR(hubs[0].y(), sc.params.vehicle.track_front_m / 2, 1e-6);
   EXPECT_NEAR(hubs[3].x(), -sc.params.vehicle.cg_to_rear_axle_m, 1e-6);
+}
+
+// The shipped car against the vehicle file it is drawn for (no GL needed):
+// each wheel is the tyre (outer radius R0 and width 0.205 m about its hub,
+// to 1 mm); no body vertex enters the space a tyre sweeps when it spins
+// (radius R0 + 2 cm over its width, so the arches clear it); the body is a
+// compact car's size and sits on its wheels; it has glass, and emissive lamps
+// at the front (white) and the rear (red).
+TEST(VehicleModelFile, ShippedCarFitsTheVehicleFile) {
+  const Scenario sc = LoadScenario("paper_case1_straight");
+  const auto hubs = WheelHubs(sc.params.vehicle);
+  const VehicleModel m = LoadVehicleModel("assets/models/compact_car.obj", hubs);
+  const float r0 = static_cast<float>(sc.params.vehicle.tyre_front.UNLOADED_RADIUS);
+  std::array<float, 4> radius{}, y_lo{}, y_hi{};
+  y_lo.fill(1e9f);
+  y_hi.fill(-1e9f);
+  Eigen::AlignedBox3f body;
+  int glass = 0, head = 0, tail = 0;
+  for (const MeshPart& p : m.parts) {
+    ASSERT_EQ(p.positions.size(), p.normals.size());
+    ASSERT_EQ(p.positions.size() % 9, 0u);
+    const bool is_glass = p.color.z() > p.color.x() + 0.05f && p.specular > 0.5f;
+    for (size_t i = 0; i < p.positions.size(); i += 3) {
+      const Vec3f v(p.positions[i], p.positions[i + 1], p.positions[i + 2]);
+      if (p.wheel >= 0) {  // in the hub frame
+        radius[p.wheel] = std::max(radius[p.wheel], std::hypot(v.x(), v.z()));
+        y_lo[p.wheel] = std::min(y_lo[p.wheel], v.y());
+        y_hi[p.wheel] = std::max(y_hi[p.wheel], v.y());
+        continue;
+      }
+      body.extend(v);
+      for (const Vec3f& h : hubs)
+        EXPECT_FALSE(std::fabs(v.y() - h.y()) < 0.1025f && std::hypot(v.x() - h.x(), v.z() - h.z()) < r0 + 0.02f)
+            << "body vertex " << v.transpose() << " inside a tyre's sweep";
+      if (p.emissive && v.x() > hubs[0].x()) head += p.color.z() > 0.7f;
+      if (p.emissive && v.x() < hubs[2].x()) tail += p.color.x() > 0.7f && p.color.z() < 0.2f;
+    }
+    glass += is_glass;
+  }
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(radius[i], r0, 1e-3) << i;
+    EXPECT_NEAR(y_hi[i] - y_lo[i], 0.205, 1e-3) << i;
+  }
+  const Vec3f size = body.sizes();
+  EXPECT_GT(size.x(), 3.7f);  // a compact car: 3.7-4.3 m long, 1.5-2.0 m wide with mirrors, 1.35-1.6 m tall
+  EXPECT_LT(size.x(), 4.3f);
+  EXPECT_GT(size.y(), 1.5f);
+  EXPECT_LT(size.y(), 2.0f);
+  EXPECT_GT(size.z() + body.min().z(), 1.35f);
+  EXPECT_LT(size.z() + body.min().z(), 1.6f);
+  EXPECT_GT(body.min().z(), 0.1f);  // ground clearance: the tyres carry it
+  EXPECT_GT(body.max().x(), hubs[0].x() + r0);  // overhangs beyond both axles
+  EXPECT_LT(body.min().x(), hubs[2].x() - r0);
+  EXPECT_GE(glass, 1);
+  EXPECT_GT(head, 0);
+  EXPECT_GT(tail, 0);
 }
 
 TEST(Scene, PredictedPathFollowsThePresentCircle) {
