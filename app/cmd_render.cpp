@@ -134,14 +134,17 @@ int CmdRender(const Args& args) {
     fi.history = &history;
     fi.trail = TrailOf(history);
     ComposeFrame(*gl.renderer, *gl.ui, fi);
-    const Image img = Checked(gl.renderer->ReadPixels());
-    if (video) video->Write(img);
-    if (a.Has("--frames")) {
+    Image img = Checked(gl.renderer->ReadPixels());
+    // Exactly one output (checked above).
+    if (video) {
+      video->Write(std::move(img));  // the writer thread takes it
+    } else if (a.Has("--frames")) {
       char name[32];
       std::snprintf(name, sizeof name, "/frame_%05zu.png", f);
       WriteFileAtomically(*a.Value("--frames") + name, EncodePng(img));
+    } else {
+      WriteFileAtomically(*a.Value("--png"), EncodePng(img));
     }
-    if (a.Has("--png")) WriteFileAtomically(*a.Value("--png"), EncodePng(img));
     if (frame_times.size() > 1) progress.Update(static_cast<long>(f + 1));
   }
   if (video) video->Finish();

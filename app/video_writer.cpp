@@ -33,21 +33,63 @@ VideoWriter::VideoWriter(std::string path, int w, int h, double fps) : path_(std
   std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg must give an error, not kill us
   pipe_ = popen(cmd.str().c_str(), "w");
   if (!pipe_) throw std::runtime_error("cannot start ffmpeg");
+  writer_ = std::thread([this] { Feed(); });
 }
 
 VideoWriter::~VideoWriter() {
+  StopFeeding();
   if (done_) return;
   if (pipe_) pclose(pipe_);
   std::filesystem::remove(tmp_);
 }
 
-void VideoWriter::Write(const Image& f) {
+void VideoWriter::Feed() {
+  std::unique_lock<std::mutex> lock(mu_);
+  for (;;) {
+    cv_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+    if (queue_.empty()) return;  // closing, all written
+    Image f = std::move(queue_.front());
+    lock.unlock();
+    const bool ok = fwrite(f.rgba.data(), 1, f.rgba.size(), pipe_) == f.rgba.size();
+    lock.lock();
+    queue_.pop_front();
+    if (!ok) {
+      failed_ = true;
+      queue_.clear();
+    }
+    cv_.notify_all();
+    if (failed_) return;
+  }
+}
+
+void VideoWriter::StopFeeding() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    closing_ = true;
+  }
+  cv_.notify_all();
+  if (writer_.joinable()) writer_.join();
+}
+
+void VideoWriter::Write(Image f) {
   if (f.width != width_ || f.height != height_) throw std::runtime_error("video frame size changed");
-  if (fwrite(f.rgba.data(), 1, f.rgba.size(), pipe_) != f.rgba.size())
-    throw std::runtime_error(path_ + ": ffmpeg stopped accepting frames");
+  std::unique_lock<std::mutex> lock(mu_);
+  // The frame being written stays at the queue's front: two means one waits.
+  cv_.wait(lock, [&] { return failed_ || queue_.size() < 2; });
+  if (failed_) throw std::runtime_error(path_ + ": ffmpeg stopped accepting frames");
+  queue_.push_back(std::move(f));
+  cv_.notify_all();
 }
 
 void VideoWriter::Finish() {
+  StopFeeding();
+  if (failed_) {
+    pclose(pipe_);
+    pipe_ = nullptr;
+    done_ = true;
+    std::filesystem::remove(tmp_);
+    throw std::runtime_error(path_ + ": ffmpeg stopped accepting frames");
+  }
   const int status = pclose(pipe_);
   pipe_ = nullptr;
   done_ = true;

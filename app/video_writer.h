@@ -1,8 +1,14 @@
 #pragma once
 // MP4 export: raw RGBA frames piped to ffmpeg (H.264, yuv420p), written to a
 // temporary name and renamed by Finish(); removed if Finish() never runs.
+// A writer thread feeds the pipe, so that the caller renders the next frame
+// while ffmpeg takes this one (at most two frames wait).
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "render/image.h"
 
@@ -12,14 +18,22 @@ class VideoWriter {
  public:
   VideoWriter(std::string path, int width, int height, double fps);  // throws if ffmpeg is missing
   ~VideoWriter();
-  void Write(const Image& frame);
-  void Finish();  // waits for ffmpeg, checks its status, renames into place
+  // Queues the frame; throws if ffmpeg has stopped accepting frames.
+  void Write(Image frame);
+  void Finish();  // writes what is queued, waits for ffmpeg, checks its status, renames into place
 
  private:
+  void Feed();          // the writer thread
+  void StopFeeding();   // joins it
   std::string path_, tmp_;
   int width_, height_;
   FILE* pipe_ = nullptr;
   bool done_ = false;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::deque<Image> queue_;
+  bool closing_ = false, failed_ = false;
+  std::thread writer_;
 };
 
 // True when `ffmpeg` is on PATH.

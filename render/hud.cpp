@@ -53,6 +53,24 @@ using T = const Telemetry&;
 
 }  // namespace
 
+std::vector<ScreenBox> HudBoxes(int width, int height) {
+  const float fs = std::max(1.0f, static_cast<float>(height) / 720.0f);
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  // Right column: four strip charts; top left: the status box.
+  const float col_w = 0.36f * w, gap = 6 * fs;
+  const float chart_h = (h - 5 * gap) / 4;
+  std::vector<ScreenBox> boxes;
+  for (int i = 0; i < 4; ++i) {
+    const float y0 = gap + static_cast<float>(i) * (chart_h + gap);
+    boxes.push_back({w - col_w - gap, y0, w - gap, y0 + chart_h});
+  }
+  // ImGui's default font is 13 px: the HUD's text (DrawHud) uses it scaled
+  // by fs. Not ImGui::GetFontSize(): that is 0 before the first frame.
+  const float fh = 13.0f * fs;
+  boxes.push_back({gap, gap, gap + 19 * fh, gap + 8.2f * fh});
+  return boxes;
+}
+
 void DrawHud(const Params& p, const std::vector<Telemetry>& h, int width, int height, double window_s) {
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   if (h.empty()) return;
@@ -63,10 +81,7 @@ void DrawHud(const Params& p, const std::vector<Telemetry>& h, int width, int he
   while (from < h.size() && h[from].time_s < t0) ++from;
   const auto bands = ModeBands(h, from, 70);
 
-  // Right column: four strip charts.
-  const float col_w = 0.36f * static_cast<float>(width), gap = 6 * fs;
-  const float x0 = static_cast<float>(width) - col_w - gap, x1 = static_cast<float>(width) - gap;
-  const float chart_h = (static_cast<float>(height) - 5 * gap) / 4;
+  const std::vector<ScreenBox> boxes = HudBoxes(width, height);
   std::vector<PlotSpec> charts(4);
   charts[0] = {"steering-wheel angle", "t [s]", "deg", t0, t1, 0, 0,
                {Series(h, from, [](T t) { return t.eps.steering_wheel_angle_rad; }, kRadToDeg, kBlue, "actual"),
@@ -90,15 +105,15 @@ void DrawHud(const Params& p, const std::vector<Telemetry>& h, int width, int he
   AutoRange({charts[0].series[0]}, 10, &charts[0].y_min, &charts[0].y_max);
   AutoRange(charts[1].series, 2.5f * static_cast<float>(p.lks.torque_threshold_nm), &charts[1].y_min, &charts[1].y_max);
   AutoRange(charts[2].series, 4, &charts[2].y_min, &charts[2].y_max);
+  // The boxes' backgrounds are already there: the renderer filled them.
   for (int i = 0; i < 4; ++i) {
-    const float y0 = gap + static_cast<float>(i) * (chart_h + gap);
-    DrawPlot(dl, ImVec2(x0, y0), ImVec2(x1, y0 + chart_h), charts[i], fs);
+    charts[i].fill_background = false;
+    DrawPlot(dl, ImVec2(boxes[i].x0, boxes[i].y0), ImVec2(boxes[i].x1, boxes[i].y1), charts[i], fs);
   }
 
-  // Status box, top left.
+  // Status box, top left (its background filled by the renderer too).
   const float fh = ImGui::GetFontSize() * fs;
-  const ImVec2 b0(gap, gap), b1(gap + 19 * fh, gap + 8.2f * fh);
-  dl->AddRectFilled(b0, b1, IM_COL32(20, 22, 28, 220), 4);
+  const ImVec2 b0(boxes[4].x0, boxes[4].y0);
   char line[128];
   float y = b0.y + 0.4f * fh;
   auto put = [&](const char* s, ImU32 c) {

@@ -4,12 +4,18 @@
 // parameters and the telemetry only: ImGui holds no model state.
 #include <vector>
 
+#include "render/screen_box.h"
 #include "simulation.h"
 
 namespace lksim {
 
+// Where the HUD's opaque boxes go in a frame of width x height pixels: the
+// four strip charts (top to bottom), then the status box. The renderer
+// leaves these pixels to the HUD: it does not shade the scene under them.
+std::vector<ScreenBox> HudBoxes(int width, int height);
+
 // Strip charts of the last `window_s` seconds and a status box, laid out for
-// a frame of width x height pixels.
+// a frame of width x height pixels (in HudBoxes).
 void DrawHud(const Params& p, const std::vector<Telemetry>& history, int width, int height, double window_s = 10);
 
 // Stacked time plots (steering-wheel angle, TLC, motor voltage) over the mode

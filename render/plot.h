@@ -26,6 +26,7 @@ struct PlotSpec {
   std::vector<PlotSeries> series;
   std::vector<std::pair<float, ImU32>> hlines;  // y value, colour (dashed)
   std::vector<PlotBand> bands;
+  bool fill_background = true;  // false: the caller has filled the rect (the HUD: the renderer did)
 };
 
 // Draws into `rect` (screen pixels) on the list.

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "io/text_source.h"
@@ -107,6 +108,7 @@ Renderer::~Renderer() {
   }
   glDeleteBuffers(1, &ground_vbo_);
   glDeleteVertexArrays(1, &ground_vao_);
+
   if (fbo_) glDeleteFramebuffers(1, &fbo_);
   if (color_rb_) glDeleteRenderbuffers(1, &color_rb_);
   if (depth_rb_) glDeleteRenderbuffers(1, &depth_rb_);
@@ -183,7 +185,7 @@ void Renderer::BindFramebuffer() const {
   glViewport(0, 0, width_, height_);
 }
 
-void Renderer::Draw(const Scene& scene) {
+void Renderer::Draw(const Scene& scene, const std::vector<ScreenBox>& covered) {
   glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_ ? msaa_fbo_ : fbo_);
   glViewport(0, 0, width_, height_);
   glClearColor(0.62f, 0.76f, 0.92f, 1);  // sky; the scene brings its own grass
@@ -191,6 +193,22 @@ void Renderer::Draw(const Scene& scene) {
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
+  // The covered boxes: filled with their background colour and closed at
+  // the near plane (depth 0), so that every later fragment there fails the
+  // depth test before it is shaded. A scissored clear costs a memset.
+  if (!covered.empty()) {
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(kCoveredColor.x(), kCoveredColor.y(), kCoveredColor.z(), 1);
+    glClearDepth(0.0);
+    for (const ScreenBox& b : covered) {
+      const int x0 = static_cast<int>(std::lround(b.x0)), x1 = static_cast<int>(std::lround(b.x1));
+      const int y0 = static_cast<int>(std::lround(b.y0)), y1 = static_cast<int>(std::lround(b.y1));
+      glScissor(x0, height_ - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+    glClearDepth(1.0);
+    glDisable(GL_SCISSOR_TEST);
+  }
   const Mat4f vp = scene.projection * scene.view;
   const Vec3f horizon(0.78f, 0.84f, 0.90f), zenith(0.36f, 0.55f, 0.85f);
   glUseProgram(flat_program_);

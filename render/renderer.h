@@ -10,6 +10,7 @@
 #include "render/gl.h"
 #include "render/image.h"
 #include "render/scene.h"
+#include "render/screen_box.h"
 #include "render/vehicle_model.h"
 
 namespace lksim {
@@ -17,6 +18,9 @@ namespace lksim {
 // The anti-aliasing both the window and `lksim render` use unless told
 // otherwise (docs/rendering.md: what it costs on llvmpipe).
 constexpr int kDefaultMsaaSamples = 0;
+
+// The background of the HUD's boxes (RGB 0..1): the charts' dark panel.
+const Vec3f kCoveredColor(20 / 255.0f, 22 / 255.0f, 28 / 255.0f);
 
 class Renderer {
  public:
@@ -34,7 +38,10 @@ class Renderer {
   // readback and the window's blit then use.
   void SetMsaaSamples(int samples);
   int msaa_samples() const { return samples_; }
-  void Draw(const Scene& scene);             // clears and draws into the FBO (left bound)
+  // Clears and draws into the FBO (left bound). Boxes in `covered` (where
+  // the HUD draws its charts and status box) are filled with kCoveredColor
+  // instead: the scene is not shaded there at all.
+  void Draw(const Scene& scene, const std::vector<ScreenBox>& covered = {});
   void BindFramebuffer() const;              // for overlays (the HUD) drawn after Draw
   Image ReadPixels() const;                  // the FBO, top row first
   GLuint framebuffer() const { return fbo_; }

@@ -223,6 +223,23 @@ TEST(RenderPixels, MsaaEdgesCarryTheCoveredShare) {
   EXPECT_EQ(RunCommand(Lksim() + " render --at 0 --msaa 3 --png " + dir + "/x.png", &out), 2) << out;
 }
 
+// The HUD's boxes are filled by the renderer, not drawn over the scene: a
+// pixel inside the status box (clear of its text) is exactly the boxes'
+// background, and between two charts the scene shows.
+TEST(RenderPixels, HudBoxesAreFilledByTheRenderer) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --at 1 --size 1280x720 --png " + dir + "/h.png", &out), 0)
+      << out;
+  const Image img = LoadPng(dir + "/h.png");
+  const auto* inside = Pixel(img, 245, 108);  // the status box spans 6..253 x 6..112 at this size
+  EXPECT_EQ(inside[0], 20);
+  EXPECT_EQ(inside[1], 22);
+  EXPECT_EQ(inside[2], 28);
+  const auto* between = Pixel(img, 1000, 180);  // the gap under the first chart (rows 177..183), over the grass
+  EXPECT_GT(between[1], 60) << "no scene between the charts";
+}
+
 // The readback's orientation, which the symmetric lane-line check cannot
 // see: in the chase view the sky is at the top of the image and the road at
 // the bottom, and the HUD's charts are on the right.

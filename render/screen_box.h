@@ -1,0 +1,10 @@
+#pragma once
+// A rectangle of a frame in pixels, origin top left, y down (ImGui's and the
+// images' convention; the renderer flips it for GL).
+namespace lksim {
+
+struct ScreenBox {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+}  // namespace lksim
