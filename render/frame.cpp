@@ -15,8 +15,10 @@ std::vector<Eigen::Vector2f> TrailOf(const std::vector<Telemetry>& h) {
 
 void ComposeFrame(Renderer& r, ImGuiLayer& ui, const FrameInput& in) {
   r.Resize(in.camera.width_px, in.camera.height_px);
+  CameraSpec camera = in.camera;
+  if (in.hud) camera.view_centre_x = HudFreeCentreX(r.width(), r.height());
   // Under the HUD's opaque boxes the scene would be shaded for nothing.
-  r.Draw(BuildScene(*in.params, in.history->back(), in.trail, in.camera),
+  r.Draw(BuildScene(*in.params, in.history->back(), in.trail, camera),
          in.hud ? HudBoxes(r.width(), r.height()) : std::vector<ScreenBox>{});
   if (!in.hud) return;
   r.BindFramebuffer();

@@ -71,6 +71,11 @@ std::vector<ScreenBox> HudBoxes(int width, int height) {
   return boxes;
 }
 
+float HudFreeCentreX(int width, int height) {
+  const float charts_x0 = HudBoxes(width, height)[0].x0;
+  return 0.5f * charts_x0 / static_cast<float>(width);
+}
+
 void DrawHud(const Params& p, const std::vector<Telemetry>& h, int width, int height, double window_s) {
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   if (h.empty()) return;

@@ -14,6 +14,10 @@ namespace lksim {
 // leaves these pixels to the HUD: it does not shade the scene under them.
 std::vector<ScreenBox> HudBoxes(int width, int height);
 
+// The middle of the space left of the charts, as a share of the width: where
+// the camera puts the car when the HUD is on, so the charts never cover it.
+float HudFreeCentreX(int width, int height);
+
 // Strip charts of the last `window_s` seconds and a status box, laid out for
 // a frame of width x height pixels (in HudBoxes).
 void DrawHud(const Params& p, const std::vector<Telemetry>& history, int width, int height, double window_s = 10);

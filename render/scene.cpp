@@ -196,6 +196,10 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
     s_hi = now.station_m + reach;
   }
   s_lo = std::max(s_lo, -50.0);
+  // Off-centre: a shift after the projection (in clip space, x += dx * w).
+  Mat4f shift = Mat4f::Identity();
+  shift(0, 3) = 2 * cam.view_centre_x - 1;
+  sc.projection = shift * sc.projection;
 
   // Grass in 50 m tiles of two greens, fixed to the ground (they stream past
   // at speed), under everything else.

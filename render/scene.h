@@ -27,6 +27,10 @@ struct CameraSpec {
   int width_px = 1280, height_px = 720;
   float top_view_width_m = 60;  // top view: metres across the image width
   float orbit_yaw_rad = 2.4f, orbit_pitch_rad = 0.35f, orbit_distance_m = 12;  // orbit: about the car
+  // Where the car (the point looked at) lands across the image, as a share
+  // of its width: 0.5 the middle; the HUD moves it to the middle of the
+  // space its charts leave (HudFreeCentreX).
+  float view_centre_x = 0.5f;
 };
 
 struct Scene {

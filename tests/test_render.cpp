@@ -10,6 +10,7 @@
 
 #include "io/scenario_loader.h"
 #include "render/image.h"
+#include "render/hud.h"
 #include "render/renderer.h"
 #include "render/scene.h"
 #include "render/vehicle_model.h"
@@ -151,6 +152,34 @@ TEST(VehicleModelFile, ShippedCarFitsTheVehicleFile) {
   EXPECT_GE(glass, 1);
   EXPECT_GT(head, 0);
   EXPECT_GT(tail, 0);
+}
+
+// The camera's off-centre shift: the point looked at lands at view_centre_x
+// of the width (in NDC, 2c - 1), in each camera; and with the HUD on the car
+// goes to the middle of the space left of the charts, clear of them.
+TEST(Scene, LookAtPointLandsAtTheViewCentre) {
+  const Scenario sc = LoadScenario("paper_case1_straight");
+  Telemetry t;
+  t.vehicle.x_m = 5;
+  t.vehicle.yaw_rad = 0.3;
+  for (CameraKind kind : {CameraKind::kChase, CameraKind::kTop, CameraKind::kOrbit}) {
+    CameraSpec cam;
+    cam.kind = kind;
+    cam.view_centre_x = 0.3f;
+    const Scene s = BuildScene(sc.params, t, {}, cam);
+    const float c = std::cos(0.3f), sn = std::sin(0.3f);
+    const Eigen::Vector4f target = kind == CameraKind::kChase ? Eigen::Vector4f(5 + 8 * c, 8 * sn, 0.5f, 1)
+                                   : kind == CameraKind::kTop ? Eigen::Vector4f(5, 0, 0, 1)
+                                                              : Eigen::Vector4f(5, 0, 0.6f, 1);
+    const Eigen::Vector4f clip = s.projection * s.view * target;
+    EXPECT_NEAR(clip.x() / clip.w(), 2 * 0.3 - 1, 1e-4) << static_cast<int>(kind);
+    EXPECT_NEAR(clip.y() / clip.w(), 0, 1e-4) << static_cast<int>(kind);
+  }
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{464, 640}, std::pair{1920, 1080}}) {
+    const float centre_px = HudFreeCentreX(w, h) * static_cast<float>(w);
+    EXPECT_NEAR(centre_px, HudBoxes(w, h)[0].x0 / 2, 1e-3);
+    EXPECT_GT(HudBoxes(w, h)[0].x0 - centre_px, 0.3f * static_cast<float>(w) * 0.5f) << w;  // room for the car
+  }
 }
 
 TEST(Scene, PredictedPathFollowsThePresentCircle) {

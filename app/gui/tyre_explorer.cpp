@@ -51,10 +51,10 @@ void TyreExplorerBody(Session& s) {
   AutoRange(fy.series, 1, &fy.y_min, &fy.y_max);
   AutoRange(fx.series, 1, &fx.y_min, &fx.y_max);
   AutoRange(mz.series, 10, &mz.y_min, &mz.y_max);
-  // Three plots, each half as tall as the column is wide.
+  // Three plots, each 0.45 as tall as the column is wide (all three fit at 1920x1080).
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float width = ImGui::GetContentRegionAvail().x;
-  const float h = std::clamp(0.5f * width, 140.0f, 200.0f);
+  const float h = std::clamp(0.45f * width, 130.0f, 180.0f);
   const ImVec2 avail(width, 3 * h + 8);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const PlotSpec* specs[3] = {&fy, &fx, &mz};
