@@ -38,6 +38,9 @@ set_tests_properties(GuiRecord.FramesInSimulatedTime PROPERTIES TIMEOUT 180)
 # The docked layout of the real window at three sizes (tests/gui_layout.sh).
 add_test(NAME GuiLayout.ColumnsTileTheWindow COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_layout.sh $<TARGET_FILE:lksim-gui>)
 set_tests_properties(GuiLayout.ColumnsTileTheWindow PROPERTIES TIMEOUT 180)
+# Enter in a text field and Esc act at once (tests/gui_keys.sh).
+add_test(NAME GuiKeys.EnterAndEscActAtOnce COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_keys.sh $<TARGET_FILE:lksim-gui>)
+set_tests_properties(GuiKeys.EnterAndEscActAtOnce PROPERTIES TIMEOUT 120)
 
 # A 10-minute render counted frame by frame (label "long": skipped under sanitizers).
 add_test(NAME LongRender.TenMinutesOfVideo COMMAND ${CMAKE_SOURCE_DIR}/tests/long_render.sh $<TARGET_FILE:lksim>)

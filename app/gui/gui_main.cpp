@@ -427,7 +427,7 @@ int Run(const std::vector<std::string>& args) {
     }
     if (!layout_json.empty()) {
       ImGui::SetCurrentContext(ui_ctx);
-      WriteFileAtomically(layout_json, LayoutReportJson(app.ui));
+      WriteFileAtomically(layout_json, LayoutReportJson(app.ui, *app.session));
     }
     if (bench_frames > 0 && !frame_ms.empty()) {
       std::vector<double> sorted = frame_ms;

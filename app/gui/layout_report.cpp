@@ -16,7 +16,7 @@ nlohmann::json Rect(const PixelRect& r) { return Rect(r.x0, r.y0, r.x1, r.y1); }
 
 }  // namespace
 
-std::string LayoutReportJson(const UiState& ui) {
+std::string LayoutReportJson(const UiState& ui, const Session& s) {
   const ImGuiContext& g = *ImGui::GetCurrentContext();
   nlohmann::json windows = nlohmann::json::array();
   for (const ImGuiWindow* w : g.Windows) {
@@ -37,7 +37,12 @@ std::string LayoutReportJson(const UiState& ui) {
   return nlohmann::json{{"display", {d.x, d.y}},
                         {"view", Rect(ui.layout.view)},
                         {"windows", windows},
-                        {"panels", panels}}
+                        {"panels", panels},
+                        {"speed_slider", Rect(ui.speed_slider)},
+                        {"speed_factor", s.speed_factor},
+                        {"camera", ui.camera.kind == CameraKind::kChase ? "chase"
+                                   : ui.camera.kind == CameraKind::kTop ? "top"
+                                                                        : "orbit"}}
       .dump(1);
 }
 

@@ -71,6 +71,8 @@ void SimulationBody(Session& s, UiState& ui) {
   PushWidthForLabels({"speed"});
   float speed = static_cast<float>(s.speed_factor);
   if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "%.1fx", ImGuiSliderFlags_Logarithmic)) s.speed_factor = speed;
+  ui.speed_slider = {ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y, ImGui::GetItemRectMax().x,
+                     ImGui::GetItemRectMax().y};
   ImGui::PopItemWidth();
   // What the setting achieves on this machine (it may not keep up at 10x).
   ImGui::TextColored(!s.paused && ui.achieved_speed < 0.9f * speed ? ImVec4(1, 0.7f, 0.3f, 1) : ImVec4(0.7f, 0.8f, 0.7f, 1),

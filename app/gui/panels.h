@@ -56,6 +56,7 @@ struct UiState {
   // Written by DrawPanels each frame, for the main loop and the layout checks.
   DockLayout layout;
   std::vector<PanelRect> panels;
+  PixelRect speed_slider;  // where the speed slider was drawn (the key test Ctrl+clicks it)
 };
 
 // Sets the status message and queues a notice for it.
@@ -65,6 +66,7 @@ void DrawPanels(Session& s, UiState& ui);
 
 // The frame's ImGui windows and sections as JSON (window pixels): what the
 // layout test checks for overlap, bounds and cut labels.
-std::string LayoutReportJson(const UiState& ui);
+// With them, the session's speed setting (what the key test types in).
+std::string LayoutReportJson(const UiState& ui, const Session& s);
 
 }  // namespace lksim
