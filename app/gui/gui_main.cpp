@@ -29,6 +29,7 @@
 #include "io/text_source.h"
 #include "panels.h"
 #include "render/frame.h"
+#include "render/yuv_converter.h"
 #include "session.h"
 #include "video_writer.h"
 
@@ -244,6 +245,8 @@ int Run(const std::vector<std::string>& args) {
   {
     Renderer renderer(LoadVehicleModel("assets/models/compact_car.obj", WheelHubs(app.session->params().vehicle)));
     renderer.SetMsaaSamples(static_cast<int>(msaa));
+    YuvConverter yuv;
+    std::vector<std::uint8_t> planes;
     ImGuiLayer hud;  // the HUD's own context, drawn into the FBO as headless
     ImGuiContext* ui_ctx = ImGui::CreateContext();
     ImGui::SetCurrentContext(ui_ctx);
@@ -333,7 +336,7 @@ int Run(const std::vector<std::string>& args) {
             }
             app.video_w = vw - vw % 2;  // the encoder needs even sizes
             app.video_h = fh - fh % 2;
-            app.video = std::make_unique<VideoWriter>(path, app.video_w, app.video_h, 30);
+            app.video = std::make_unique<VideoWriter>(path, app.video_w, app.video_h, 30, VideoInput::kYuv420);
             Say(app, "recording to " + path);
             app.next_video_time = app.session->state().time_s;
           }
@@ -373,10 +376,11 @@ int Run(const std::vector<std::string>& args) {
       const double video_until = app.quit_at_s >= 0 ? std::min(app.session->state().time_s, app.quit_at_s + 1e-9)
                                                      : app.session->state().time_s;
       if (app.video && video_until >= app.next_video_time - 1e-9) {
-        const Image img = renderer.ReadPixels();
+        // Converted on the GPU, as lksim render does (render/yuv_converter.h).
+        yuv.Convert(renderer.color_texture(), app.video_w, app.video_h, &planes);
         try {
           for (; app.video && video_until >= app.next_video_time - 1e-9; app.next_video_time += 1.0 / 30)
-            app.video->Write(img);
+            app.video->WriteYuv(planes);
         } catch (const std::exception& e) {
           app.video.reset();
           app.ui.recording = false;
