@@ -20,7 +20,6 @@
 #include "progress.h"
 #include "render/frame.h"
 #include "render/hud.h"
-#include "render/yuv_converter.h"
 #include "run/runner.h"
 #include "video_writer.h"
 
@@ -109,19 +108,12 @@ int CmdRender(const Args& args) {
     for (long k = 0; k * (1.0 / fps) <= sc.duration_s + 1e-9; ++k) frame_times.push_back(k / fps);
 
   std::unique_ptr<VideoWriter> video;
-  // The video's frames are converted to YUV 4:2:0 on the GPU (less to pipe,
-  // no conversion in ffmpeg).
-  if (a.Has("--video"))
-    video = std::make_unique<VideoWriter>(*a.Value("--video"), fi.camera.width_px, fi.camera.height_px, fps,
-                                          VideoInput::kYuv420);
+  if (a.Has("--video")) video = std::make_unique<VideoWriter>(*a.Value("--video"), fi.camera.width_px, fi.camera.height_px, fps);
   if (a.Has("--frames")) std::filesystem::create_directories(*a.Value("--frames"));
   const long msaa = a.Integer("--msaa", kDefaultMsaaSamples);
   if (msaa != 0 && msaa != 2 && msaa != 4 && msaa != 8) throw UsageError{"--msaa must be 0, 2, 4 or 8"};
   Offscreen gl(sc.params, fi.camera.width_px, fi.camera.height_px);
   gl.renderer->SetMsaaSamples(static_cast<int>(msaa));
-  std::unique_ptr<YuvConverter> yuv;
-  if (video) yuv = std::make_unique<YuvConverter>();
-  std::vector<std::uint8_t> planes;
 
   Runner runner(sc);
   std::vector<Telemetry> history{runner.Observe()};
@@ -142,21 +134,16 @@ int CmdRender(const Args& args) {
     fi.history = &history;
     fi.trail = TrailOf(history);
     ComposeFrame(*gl.renderer, *gl.ui, fi);
+    Image img = Checked(gl.renderer->ReadPixels());
     // Exactly one output (checked above).
     if (video) {
-      yuv->Convert(gl.renderer->color_texture(), fi.camera.width_px, fi.camera.height_px, &planes);
-      if (std::all_of(planes.begin(), planes.end(), [&](std::uint8_t b) { return b == planes[0]; }))
-        Checked(gl.renderer->ReadPixels());  // a blank frame: the same error as for PNGs
-      video->WriteYuv(std::move(planes));  // the writer thread takes them
+      video->Write(std::move(img));  // the writer thread takes it
+    } else if (a.Has("--frames")) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/frame_%05zu.png", f);
+      WriteFileAtomically(*a.Value("--frames") + name, EncodePng(img));
     } else {
-      const Image img = Checked(gl.renderer->ReadPixels());
-      if (a.Has("--frames")) {
-        char name[32];
-        std::snprintf(name, sizeof name, "/frame_%05zu.png", f);
-        WriteFileAtomically(*a.Value("--frames") + name, EncodePng(img));
-      } else {
-        WriteFileAtomically(*a.Value("--png"), EncodePng(img));
-      }
+      WriteFileAtomically(*a.Value("--png"), EncodePng(img));
     }
     if (frame_times.size() > 1) progress.Update(static_cast<long>(f + 1));
   }

@@ -21,16 +21,14 @@ bool FfmpegAvailable() {
   return false;
 }
 
-VideoWriter::VideoWriter(std::string path, int w, int h, double fps, VideoInput input)
-    : path_(std::move(path)), width_(w), height_(h), input_(input) {
+VideoWriter::VideoWriter(std::string path, int w, int h, double fps) : path_(std::move(path)), width_(w), height_(h) {
   if (!FfmpegAvailable())
     throw std::runtime_error("ffmpeg not found on PATH: install it (tools/setup does) or use --frames DIR");
   const std::filesystem::path target(path_);
   if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
   tmp_ = path_ + ".tmp-" + std::to_string(getpid()) + ".mp4";
   std::ostringstream cmd;
-  cmd << "ffmpeg -nostdin -y -loglevel error -f rawvideo -pix_fmt " << (input == VideoInput::kRgba ? "rgba" : "yuv420p")
-      << " -s " << w << "x" << h << " -r " << fps
+  cmd << "ffmpeg -nostdin -y -loglevel error -f rawvideo -pix_fmt rgba -s " << w << "x" << h << " -r " << fps
       << " -i - -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart '" << tmp_ << "'";
   std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg must give an error, not kill us
   pipe_ = popen(cmd.str().c_str(), "w");
@@ -50,9 +48,9 @@ void VideoWriter::Feed() {
   for (;;) {
     cv_.wait(lock, [&] { return closing_ || !queue_.empty(); });
     if (queue_.empty()) return;  // closing, all written
-    std::vector<std::uint8_t> f = std::move(queue_.front());
+    Image f = std::move(queue_.front());
     lock.unlock();
-    const bool ok = fwrite(f.data(), 1, f.size(), pipe_) == f.size();
+    const bool ok = fwrite(f.rgba.data(), 1, f.rgba.size(), pipe_) == f.rgba.size();
     lock.lock();
     queue_.pop_front();
     if (!ok) {
@@ -74,18 +72,7 @@ void VideoWriter::StopFeeding() {
 }
 
 void VideoWriter::Write(Image f) {
-  if (input_ != VideoInput::kRgba) throw std::logic_error("VideoWriter: an RGBA frame for a YUV stream");
   if (f.width != width_ || f.height != height_) throw std::runtime_error("video frame size changed");
-  Queue(std::move(f.rgba));
-}
-
-void VideoWriter::WriteYuv(std::vector<std::uint8_t> planes) {
-  if (input_ != VideoInput::kYuv420) throw std::logic_error("VideoWriter: a YUV frame for an RGBA stream");
-  if (planes.size() != static_cast<size_t>(width_) * height_ * 3 / 2) throw std::runtime_error("video frame size changed");
-  Queue(std::move(planes));
-}
-
-void VideoWriter::Queue(std::vector<std::uint8_t> f) {
   std::unique_lock<std::mutex> lock(mu_);
   // The frame being written stays at the queue's front: two means one waits.
   cv_.wait(lock, [&] { return failed_ || queue_.size() < 2; });

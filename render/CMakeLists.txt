@@ -19,7 +19,7 @@ add_library(lksim_scene STATIC scene.cpp image.cpp)
 target_include_directories(lksim_scene PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lksim_scene PUBLIC lksim_sim)
 
-add_library(lksim_render STATIC renderer.cpp gl_program.cpp yuv_converter.cpp vehicle_model.cpp plot.cpp hud.cpp ncap_sheet.cpp road_map.cpp imgui_layer.cpp frame.cpp)
+add_library(lksim_render STATIC renderer.cpp vehicle_model.cpp plot.cpp hud.cpp ncap_sheet.cpp road_map.cpp imgui_layer.cpp frame.cpp)
 # Our backend object comes before -limgui, so the archive's own copy (which
 # loads libGL.so.1 itself) is never linked.
 target_link_libraries(lksim_render PUBLIC lksim_scene lksim_imgui_gl3 PkgConfig::IMGUI PkgConfig::ASSIMP)

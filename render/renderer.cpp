@@ -5,12 +5,42 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "render/gl_program.h"
+#include "io/text_source.h"
 
 namespace lksim {
 namespace {
 
-GLuint Program(const std::string& stem) { return LinkProgram(stem, stem); }
+GLuint Compile(GLenum type, const std::string& src, const std::string& name) {
+  const GLuint s = glCreateShader(type);
+  const char* text = src.c_str();
+  glShaderSource(s, 1, &text, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw std::runtime_error("shader " + name + " does not compile: " + log);
+  }
+  return s;
+}
+
+// Shaders come from shaders/ (embedded in the binary, or on disk beside it).
+GLuint Program(const std::string& stem) {
+  const std::string vs = ReadSource("shaders/" + stem + ".vert.glsl").text;
+  const std::string fs = ReadSource("shaders/" + stem + ".frag.glsl").text;
+  const GLuint p = glCreateProgram();
+  const GLuint v = Compile(GL_VERTEX_SHADER, vs, stem + ".vert"), f = Compile(GL_FRAGMENT_SHADER, fs, stem + ".frag");
+  glAttachShader(p, v);
+  glAttachShader(p, f);
+  glLinkProgram(p);
+  glDeleteShader(v);
+  glDeleteShader(f);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("shader program " + stem + " does not link");
+  return p;
+}
 
 void SetMat4(GLuint program, const char* name, const Mat4f& m) {
   glUniformMatrix4fv(glGetUniformLocation(program, name), 1, GL_FALSE, m.data());
@@ -80,7 +110,7 @@ Renderer::~Renderer() {
   glDeleteVertexArrays(1, &ground_vao_);
 
   if (fbo_) glDeleteFramebuffers(1, &fbo_);
-  if (color_tex_) glDeleteTextures(1, &color_tex_);
+  if (color_rb_) glDeleteRenderbuffers(1, &color_rb_);
   if (depth_rb_) glDeleteRenderbuffers(1, &depth_rb_);
   if (msaa_fbo_) glDeleteFramebuffers(1, &msaa_fbo_);
   if (msaa_color_rb_) glDeleteRenderbuffers(1, &msaa_color_rb_);
@@ -98,19 +128,15 @@ void Renderer::Resize(int w, int h) {
   height_ = h;
   if (!fbo_) {
     glGenFramebuffers(1, &fbo_);
-    glGenTextures(1, &color_tex_);
+    glGenRenderbuffers(1, &color_rb_);
     glGenRenderbuffers(1, &depth_rb_);
   }
-  // A texture, so that the video's YUV pass can sample it.
-  glBindTexture(GL_TEXTURE_2D, color_tex_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindRenderbuffer(GL_RENDERBUFFER, color_rb_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
   glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_tex_, 0);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("framebuffer incomplete");

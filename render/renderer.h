@@ -45,7 +45,6 @@ class Renderer {
   void BindFramebuffer() const;              // for overlays (the HUD) drawn after Draw
   Image ReadPixels() const;                  // the FBO, top row first
   GLuint framebuffer() const { return fbo_; }
-  GLuint color_texture() const { return color_tex_; }  // the FBO's colour (RGBA8, bottom row first)
   int width() const { return width_; }
   int height() const { return height_; }
   static std::string GlVersion();            // GL_VERSION, or throws if null
@@ -64,7 +63,7 @@ class Renderer {
   GLuint ground_vao_ = 0, ground_vbo_ = 0;
   std::vector<GpuPart> parts_;
   void AllocateMsaa();
-  GLuint fbo_ = 0, color_tex_ = 0, depth_rb_ = 0;
+  GLuint fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;
   GLuint msaa_fbo_ = 0, msaa_color_rb_ = 0, msaa_depth_rb_ = 0;
   int samples_ = 0;
   int width_ = 0, height_ = 0;

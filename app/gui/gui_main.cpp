@@ -29,7 +29,6 @@
 #include "io/text_source.h"
 #include "panels.h"
 #include "render/frame.h"
-#include "render/yuv_converter.h"
 #include "session.h"
 #include "video_writer.h"
 
@@ -245,8 +244,6 @@ int Run(const std::vector<std::string>& args) {
   {
     Renderer renderer(LoadVehicleModel("assets/models/compact_car.obj", WheelHubs(app.session->params().vehicle)));
     renderer.SetMsaaSamples(static_cast<int>(msaa));
-    YuvConverter yuv;
-    std::vector<std::uint8_t> planes;
     ImGuiLayer hud;  // the HUD's own context, drawn into the FBO as headless
     ImGuiContext* ui_ctx = ImGui::CreateContext();
     ImGui::SetCurrentContext(ui_ctx);
@@ -336,7 +333,7 @@ int Run(const std::vector<std::string>& args) {
             }
             app.video_w = vw - vw % 2;  // the encoder needs even sizes
             app.video_h = fh - fh % 2;
-            app.video = std::make_unique<VideoWriter>(path, app.video_w, app.video_h, 30, VideoInput::kYuv420);
+            app.video = std::make_unique<VideoWriter>(path, app.video_w, app.video_h, 30);
             Say(app, "recording to " + path);
             app.next_video_time = app.session->state().time_s;
           }
@@ -376,11 +373,10 @@ int Run(const std::vector<std::string>& args) {
       const double video_until = app.quit_at_s >= 0 ? std::min(app.session->state().time_s, app.quit_at_s + 1e-9)
                                                      : app.session->state().time_s;
       if (app.video && video_until >= app.next_video_time - 1e-9) {
-        // Converted on the GPU, as lksim render does (render/yuv_converter.h).
-        yuv.Convert(renderer.color_texture(), app.video_w, app.video_h, &planes);
+        const Image img = renderer.ReadPixels();
         try {
           for (; app.video && video_until >= app.next_video_time - 1e-9; app.next_video_time += 1.0 / 30)
-            app.video->WriteYuv(planes);
+            app.video->Write(img);
         } catch (const std::exception& e) {
           app.video.reset();
           app.ui.recording = false;
