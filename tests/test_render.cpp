@@ -344,6 +344,51 @@ TEST(Golden, FramesMatchTheGoldens) {
   }
 }
 
+// The video's colours against BT.601 (limited range, 4:2:0) computed here
+// from the PNG of the same frame: the MP4's frame at 1 s, decoded to raw
+// yuv420p, has each plane's mean within 0.6 levels of the formula's and a
+// mean absolute difference under 3 levels (H.264's loss: 1.7 measured). A wrong range
+// (full instead of limited) moves the Y mean by about 10, swapped or
+// misplaced chroma by tens, flipped rows by far more. ffmpeg converts our
+// RGBA frames; this pins what it does to the formula.
+TEST(Video, ColoursAreBt601LimitedRange) {
+  const std::string dir = test::TempDir();
+  std::string out;
+  ASSERT_EQ(RunCommand(Lksim() + " render paper_case2_curve --set duration_s=1.5 --video " + dir +
+                           "/v.mp4 --fps 10 --size 320x180", &out), 0) << out;
+  ASSERT_EQ(RunCommand(Lksim() + " render paper_case2_curve --at 1 --size 320x180 --png " + dir + "/f.png", &out), 0)
+      << out;
+  ASSERT_EQ(RunCommand("ffmpeg -v error -y -i " + dir + "/v.mp4 -vf 'select=eq(n\\,10)' -frames:v 1 -f rawvideo "
+                       "-pix_fmt yuv420p " + dir + "/f.yuv", &out), 0) << out;
+  const std::string yuv = ReadFile(dir + "/f.yuv");
+  const Image png = LoadPng(dir + "/f.png");
+  const int w = png.width, h = png.height;
+  ASSERT_EQ(yuv.size(), static_cast<size_t>(w * h * 3 / 2));
+  auto rgb = [&](int x, int y, int c) { return Pixel(png, x, y)[c] / 255.0; };
+  double mean_ref[3] = {0, 0, 0}, mean_got[3] = {0, 0, 0}, abs_diff[3] = {0, 0, 0};
+  auto add = [&](int plane, double ref, unsigned char got) {
+    mean_ref[plane] += ref, mean_got[plane] += got, abs_diff[plane] += std::fabs(ref - got);
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      add(0, 16 + 65.481 * rgb(x, y, 0) + 128.553 * rgb(x, y, 1) + 24.966 * rgb(x, y, 2), yuv[y * w + x]);
+  for (int y = 0; y < h / 2; ++y)
+    for (int x = 0; x < w / 2; ++x) {
+      double r = 0, g = 0, b = 0;
+      for (int k = 0; k < 4; ++k)
+        r += rgb(2 * x + k % 2, 2 * y + k / 2, 0) / 4, g += rgb(2 * x + k % 2, 2 * y + k / 2, 1) / 4,
+            b += rgb(2 * x + k % 2, 2 * y + k / 2, 2) / 4;
+      const size_t i = static_cast<size_t>(y) * (w / 2) + x;
+      add(1, 128 - 37.797 * r - 74.203 * g + 112.0 * b, yuv[w * h + i]);
+      add(2, 128 + 112.0 * r - 93.786 * g - 18.214 * b, yuv[w * h + w * h / 4 + i]);
+    }
+  const double n[3] = {static_cast<double>(w * h), w * h / 4.0, w * h / 4.0};
+  for (int p = 0; p < 3; ++p) {
+    EXPECT_NEAR(mean_got[p] / n[p], mean_ref[p] / n[p], 0.6) << "plane " << p;
+    EXPECT_LT(abs_diff[p] / n[p], 3.0) << "plane " << p;
+  }
+}
+
 TEST(Video, FfprobeCountsEveryFrame) {
   const std::string dir = test::TempDir();
   std::string out;
