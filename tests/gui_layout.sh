@@ -9,9 +9,7 @@
 # and that --hide-panels gives the view the whole window.
 set -euo pipefail
 gui=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"  # Mesa's DRI driver, as in gui_smoke.sh
+source "$(dirname "$0")/gui_test_setup.sh"  # $work; no leak check for the window under ASan
 cat > "$work/inner.sh" <<'INNER'
 set -euo pipefail
 gui=$1

@@ -7,9 +7,7 @@
 # video is the whole window, and the recording's start and end are announced.
 set -euo pipefail
 gui=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"  # Mesa's DRI driver, as in gui_smoke.sh
+source "$(dirname "$0")/gui_test_setup.sh"  # $work; no leak check for the window under ASan
 T=6
 xvfb-run -a -s "-screen 0 1280x800x24" \
   timeout 120 "$gui" paper_case1_straight --size 640x400 --hide-panels --record "$work/rec.mp4" --quit-at $T --speed 3 2>"$work/stderr" \
