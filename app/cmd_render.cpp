@@ -111,7 +111,7 @@ int CmdRender(const Args& args) {
   if (a.Has("--video")) video = std::make_unique<VideoWriter>(*a.Value("--video"), fi.camera.width_px, fi.camera.height_px, fps);
   if (a.Has("--frames")) std::filesystem::create_directories(*a.Value("--frames"));
   const long msaa = a.Integer("--msaa", kDefaultMsaaSamples);
-  if (msaa != 0 && msaa != 2 && msaa != 4 && msaa != 8) throw UsageError{"--msaa must be 0, 2, 4 or 8"};
+  if (!IsMsaaSampleCount(msaa)) throw UsageError{"--msaa must be 0, 2, 4 or 8"};
   Offscreen gl(sc.params, fi.camera.width_px, fi.camera.height_px);
   gl.renderer->SetMsaaSamples(static_cast<int>(msaa));
 

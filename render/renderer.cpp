@@ -108,7 +108,6 @@ Renderer::~Renderer() {
   }
   glDeleteBuffers(1, &ground_vbo_);
   glDeleteVertexArrays(1, &ground_vao_);
-
   if (fbo_) glDeleteFramebuffers(1, &fbo_);
   if (color_rb_) glDeleteRenderbuffers(1, &color_rb_);
   if (depth_rb_) glDeleteRenderbuffers(1, &depth_rb_);
@@ -144,8 +143,7 @@ void Renderer::Resize(int w, int h) {
 }
 
 void Renderer::SetMsaaSamples(int samples) {
-  if (samples != 0 && samples != 2 && samples != 4 && samples != 8)
-    throw std::runtime_error("MSAA samples must be 0, 2, 4 or 8");
+  if (!IsMsaaSampleCount(samples)) throw std::runtime_error("MSAA samples must be 0, 2, 4 or 8");
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples = std::min(samples, static_cast<int>(max_samples));

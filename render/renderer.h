@@ -18,6 +18,7 @@ namespace lksim {
 // The anti-aliasing both the window and `lksim render` use unless told
 // otherwise (docs/rendering.md: what it costs on llvmpipe).
 constexpr int kDefaultMsaaSamples = 0;
+constexpr bool IsMsaaSampleCount(long n) { return n == 0 || n == 2 || n == 4 || n == 8; }
 
 // The background of the HUD's boxes (RGB 0..1): the charts' dark panel.
 const Vec3f kCoveredColor(20 / 255.0f, 22 / 255.0f, 28 / 255.0f);

@@ -206,7 +206,7 @@ int Run(const std::vector<std::string>& args) {
   app.ui.show_left = app.ui.show_right = !a.Has("--hide-panels");
   const std::string layout_json = a.Value("--layout-json").value_or("");
   const long msaa = a.Integer("--msaa", kDefaultMsaaSamples);
-  if (msaa != 0 && msaa != 2 && msaa != 4 && msaa != 8) throw UsageError{"--msaa must be 0, 2, 4 or 8"};
+  if (!IsMsaaSampleCount(msaa)) throw UsageError{"--msaa must be 0, 2, 4 or 8"};
   g_app = &app;
   app.screenshot_dir = a.Value("--screenshot-dir").value_or("out");
   app.record_path = a.Value("--record").value_or("");
