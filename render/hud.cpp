@@ -51,6 +51,10 @@ PlotSeries Series(const std::vector<Telemetry>& h, size_t from, double (*f)(cons
 
 using T = const Telemetry&;
 
+// ImGui's default font size, px: the status box's text and its box (HudBoxes,
+// which runs before the first frame, when ImGui::GetFontSize() is still 0).
+constexpr float kHudFontPx = 13.0f;
+
 }  // namespace
 
 std::vector<ScreenBox> HudBoxes(int width, int height) {
@@ -64,9 +68,7 @@ std::vector<ScreenBox> HudBoxes(int width, int height) {
     const float y0 = gap + static_cast<float>(i) * (chart_h + gap);
     boxes.push_back({w - col_w - gap, y0, w - gap, y0 + chart_h});
   }
-  // ImGui's default font is 13 px: the HUD's text (DrawHud) uses it scaled
-  // by fs. Not ImGui::GetFontSize(): that is 0 before the first frame.
-  const float fh = 13.0f * fs;
+  const float fh = kHudFontPx * fs;
   boxes.push_back({gap, gap, gap + 19 * fh, gap + 8.2f * fh});
   return boxes;
 }
@@ -117,7 +119,7 @@ void DrawHud(const Params& p, const std::vector<Telemetry>& h, int width, int he
   }
 
   // Status box, top left (its background filled by the renderer too).
-  const float fh = ImGui::GetFontSize() * fs;
+  const float fh = kHudFontPx * fs;
   const ImVec2 b0(boxes[4].x0, boxes[4].y0);
   char line[128];
   float y = b0.y + 0.4f * fh;

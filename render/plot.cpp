@@ -1,4 +1,5 @@
 #include "render/plot.h"
+#include "render/screen_box.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,9 +33,8 @@ void AutoRange(const std::vector<PlotSeries>& series, float min_span, float* lo,
 void DrawPlot(ImDrawList* dl, ImVec2 min, ImVec2 max, const PlotSpec& s, float fs) {
   const float fh = ImGui::GetFontSize() * fs;
   const ImU32 text = IM_COL32(235, 235, 235, 255), grid = IM_COL32(255, 255, 255, 40);
-  // Opaque and square, the colour of kCoveredColor (render/renderer.h): in
-  // the HUD the renderer fills the rect itself.
-  if (s.fill_background) dl->AddRectFilled(min, max, IM_COL32(20, 22, 28, 255));
+  // Opaque and square: in the HUD the renderer fills the rect itself.
+  if (s.fill_background) dl->AddRectFilled(min, max, IM_COL32(kPanelRgb[0], kPanelRgb[1], kPanelRgb[2], 255));
   const ImVec2 p0(min.x + 5.2f * fh, min.y + 1.4f * fh), p1(max.x - 0.6f * fh, max.y - 1.6f * fh);
   if (p1.x <= p0.x || p1.y <= p0.y) return;
   auto X = [&](float x) { return p0.x + (x - s.x_min) / (s.x_max - s.x_min) * (p1.x - p0.x); };

@@ -196,7 +196,7 @@ void Renderer::Draw(const Scene& scene, const std::vector<ScreenBox>& covered) {
   // depth test before it is shaded. A scissored clear costs a memset.
   if (!covered.empty()) {
     glEnable(GL_SCISSOR_TEST);
-    glClearColor(kCoveredColor.x(), kCoveredColor.y(), kCoveredColor.z(), 1);
+    glClearColor(kPanelRgb[0] / 255.0f, kPanelRgb[1] / 255.0f, kPanelRgb[2] / 255.0f, 1);
     glClearDepth(0.0);
     for (const ScreenBox& b : covered) {
       const int x0 = static_cast<int>(std::lround(b.x0)), x1 = static_cast<int>(std::lround(b.x1));

@@ -20,8 +20,6 @@ namespace lksim {
 constexpr int kDefaultMsaaSamples = 0;
 constexpr bool IsMsaaSampleCount(long n) { return n == 0 || n == 2 || n == 4 || n == 8; }
 
-// The background of the HUD's boxes (RGB 0..1): the charts' dark panel.
-const Vec3f kCoveredColor(20 / 255.0f, 22 / 255.0f, 28 / 255.0f);
 
 class Renderer {
  public:
@@ -40,7 +38,7 @@ class Renderer {
   void SetMsaaSamples(int samples);
   int msaa_samples() const { return samples_; }
   // Clears and draws into the FBO (left bound). Boxes in `covered` (where
-  // the HUD draws its charts and status box) are filled with kCoveredColor
+  // the HUD draws its charts and status box) are filled with kPanelRgb
   // instead: the scene is not shaded there at all.
   void Draw(const Scene& scene, const std::vector<ScreenBox>& covered = {});
   void BindFramebuffer() const;              // for overlays (the HUD) drawn after Draw

@@ -18,13 +18,14 @@ struct DockLayout {
   PixelRect view;         // the 3D view: whatever the columns leave
 };
 
-// The smallest width a column is given (px): its widest line fits in it at
+// The narrowest a column gets from a 1024 px wide window up (px): its widest line fits in it at
 // ImGui's default 13 px font (the layout test checks that no label is cut).
 constexpr float kMinColumnWidthPx = 280;
 
 // Each column is 22 % of the window's width, at least kMinColumnWidthPx and
 // at most 400 px, and never so wide that the view gets less than a third of
-// the window.
+// the window (below 1024 px wide with both columns, that rule wins over the
+// minimum: the columns narrow, and labels may then be cut).
 DockLayout ComputeDockLayout(float width_px, float height_px, bool show_left, bool show_right);
 
 }  // namespace lksim
