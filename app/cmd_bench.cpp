@@ -52,7 +52,7 @@ std::pair<double, double> AccuracyAgainstFinerStep(const Scenario& sc) {
 }  // namespace
 
 int CmdBench(const Args& args) {
-  const CliArgs a(args, {"--repeat", "--set"}, {"--help", "--render"});
+  const CliArgs a(args, {"--repeat", "--set", "--frames-timed"}, {"--help", "--render", "--no-export"});
   if (a.Has("--help")) {
     std::cout << kHelp;
     return 0;

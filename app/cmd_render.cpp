@@ -1,5 +1,6 @@
 // `lksim render` and `lksim figure`: offscreen pictures through OSMesa and the
 // same renderer and HUD code as the window.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -43,6 +44,7 @@ numbered PNG sequence (DIR/frame_00000.png, ...).
   --top-width M       top view: metres across the image (default 60)
   --fps N             video and frames: frames per simulated second (default 30)
   --no-hud            the 3D view alone
+  --plain-ground      flat ground colours, no trees (pixel checks, diagrams)
   --msaa N            anti-aliasing samples per pixel: 0 (off), 2, 4 or 8
                       (default 0: on llvmpipe 4 samples cost 1.8x the
                       frame time; docs/rendering.md)
@@ -76,7 +78,7 @@ std::string ScenarioPath(const CliArgs& a) {
 int CmdRender(const Args& args) {
   const CliArgs a(args,
                   {"--png", "--at", "--video", "--frames", "--fps", "--size", "--camera", "--top-width", "--set", "--msaa"},
-                  {"--help", "--no-hud"});
+                  {"--help", "--no-hud", "--plain-ground"});
   if (a.Has("--help")) {
     std::cout << kRenderHelp;
     return 0;
@@ -89,6 +91,7 @@ int CmdRender(const Args& args) {
   FrameInput fi;
   fi.params = &sc.params;
   fi.hud = !a.Has("--no-hud");
+  fi.camera.ground_detail = !a.Has("--plain-ground");
   ParseSize(a, 1280, 720, &fi.camera.width_px, &fi.camera.height_px);
   const std::string cam = a.Value("--camera").value_or("chase");
   if (cam != "chase" && cam != "top") throw UsageError{"--camera must be chase or top"};
@@ -151,10 +154,19 @@ int CmdRender(const Args& args) {
   return 0;
 }
 
+// CPU seconds used by this process so far, every thread's (llvmpipe's
+// rasteriser threads included): steadier than wall time on a shared machine.
+static double ProcessCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 // `lksim bench --render`: frames per second of the render alone (scene + HUD +
 // readback) and of the whole case-1 video export, 1280x720 at 30 fps.
 int RenderBench(const Args& args) {
-  const CliArgs a(args, {"--set", "--frames-timed"}, {"--render"});
+  const CliArgs a(args, {"--set", "--frames-timed"}, {"--render", "--no-export"});
   const Scenario sc = LoadScenario(a.positionals().empty() ? DefaultScenarioPath() : a.positionals()[0], a.Values("--set"));
   WarnOnce(sc);
   const int w = 1280, h = 720;
@@ -162,6 +174,7 @@ int RenderBench(const Args& args) {
   std::vector<Telemetry> all;
   RunScenario(sc, [&](const Telemetry& t) { all.push_back(t); });
   std::vector<double> per_frame;
+  double cpu_s = 0;  // the process's CPU time over the render-only frames (all threads)
   std::string gl_renderer;
   const long timed = a.Integer("--frames-timed", 150);
   {  // The render-only pipeline ends before the export below starts its own.
@@ -172,6 +185,7 @@ int RenderBench(const Args& args) {
   fi.camera.width_px = w;
   fi.camera.height_px = h;
   // Render alone: 150 frames spread over the run, the history up to each.
+  const double cpu0 = ProcessCpuSeconds();
   for (long k = 0; k < timed; ++k) {
     std::vector<Telemetry> hist(all.begin(), all.begin() + 1 + (k * (all.size() - 1)) / std::max(1L, timed - 1));
     fi.history = &hist;
@@ -182,8 +196,14 @@ int RenderBench(const Args& args) {
     per_frame.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     if (img.rgba.empty()) return 1;
   }
+  cpu_s = ProcessCpuSeconds() - cpu0;
   }
   std::sort(per_frame.begin(), per_frame.end());
+  if (a.Has("--no-export")) {
+    std::printf("{\n  \"render_only_fps_median\": %.1f,\n  \"render_only_cpu_ms_per_frame\": %.2f\n}\n",
+                1.0 / per_frame[per_frame.size() / 2], 1e3 * cpu_s / static_cast<double>(timed));
+    return 0;
+  }
   // End to end: the real command's loop, simulation and ffmpeg included.
   const std::string tmp = (std::filesystem::temp_directory_path() / ("lksim_bench_" + std::to_string(getpid()) + ".mp4")).string();
   const auto t0 = std::chrono::steady_clock::now();
@@ -193,8 +213,9 @@ int RenderBench(const Args& args) {
   const long frames = static_cast<long>(std::floor(sc.duration_s * fps + 1e-9)) + 1;
   std::printf("{\n  \"scenario\": \"%s\",\n  \"size\": \"%dx%d\",\n  \"gl_renderer\": \"%s\",\n"
               "  \"render_only_fps_median\": %.1f,\n  \"render_only_frames_timed\": %ld,\n"
+              "  \"render_only_cpu_ms_per_frame\": %.2f,\n"
               "  \"video_export_frames\": %ld,\n  \"video_export_wall_s\": %.2f,\n  \"video_export_fps\": %.1f\n}\n",
-              sc.name.c_str(), w, h, gl_renderer.c_str(), 1.0 / per_frame[per_frame.size() / 2], timed,
+              sc.name.c_str(), w, h, gl_renderer.c_str(), 1.0 / per_frame[per_frame.size() / 2], timed, 1e3 * cpu_s / static_cast<double>(timed),
               frames, wall, frames / wall);
   return 0;
 }

@@ -15,7 +15,7 @@ target_include_directories(lksim_imgui_gl3 PUBLIC /usr/include/imgui /usr/includ
 target_compile_definitions(lksim_imgui_gl3 PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
 target_compile_options(lksim_imgui_gl3 PRIVATE -include ${CMAKE_SOURCE_DIR}/render/imgui_gl_forced_include.h -w)
 
-add_library(lksim_scene STATIC scene.cpp image.cpp)
+add_library(lksim_scene STATIC scene.cpp ground_detail.cpp image.cpp)
 target_include_directories(lksim_scene PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lksim_scene PUBLIC lksim_sim)
 

@@ -13,6 +13,10 @@ struct PlotSeries {
   std::vector<float> x, y;
   ImU32 color;
   std::string label;
+  // Per point: 0 where the quantity is not in effect (drawn dimmed and thin,
+  // and left out of AutoRange); empty: in effect everywhere.
+  std::vector<unsigned char> active;
+  float width_px = 2.0f;  // line width at font scale 1 (a wider one under a narrower one shows both)
 };
 
 struct PlotBand {  // [x0, x1) painted in `color` behind the data
@@ -29,11 +33,37 @@ struct PlotSpec {
   bool fill_background = true;  // false: the caller has filled the rect (the HUD: the renderer did)
 };
 
-// The ticks DrawPlot labels, for a plot area of this many pixels (the
-// layout tests check them): y 3-5 as the height allows, x as many as their
-// labels' width allows, at most 6.
+// The ticks DrawPlot draws, for a plot area of this many pixels: y 3-5 as
+// the height allows, x as many as their labels' width allows, at most 6.
 std::vector<float> PlotYTicks(const PlotSpec& s, float height_px, float font_px);
 std::vector<float> PlotXTicks(const PlotSpec& s, float width_px, float font_px, float font_scale);
+
+// Where DrawPlot puts things in the rect [min, max] (screen pixels): the
+// data area, the legend entries and axis labels (all outside the data
+// area: the title line and the lines under it hold the legend, the unit
+// follows the title, the x label sits right of the x tick labels), and the
+// ticks that get a label. The layout tests check these.
+struct PlotBox {
+  float x0, y0, x1, y1;
+};
+struct PlotLayout {
+  PlotBox data{0, 0, 0, 0};
+  std::vector<PlotBox> legend, y_labels, x_labels;
+  PlotBox title{0, 0, 0, 0}, x_label{0, 0, 0, 0};
+  std::vector<float> y_ticks, x_ticks;          // gridlines
+  std::vector<float> y_labelled, x_labelled;    // of those, the labelled ones
+};
+PlotLayout LayOutPlot(ImVec2 min, ImVec2 max, const PlotSpec& spec, float font_scale = 1.0f);
+
+// Thins a screen-space polyline to at most two points per pixel column
+// (each column's lowest and highest, in order; the ends kept): what
+// DrawPlot draws, the same pixels with far fewer segments.
+void DecimateToColumns(std::vector<ImVec2>* pts);
+// Drops the points of a polyline that lie within `tolerance_px` of the line
+// through their kept neighbours (a flat trace becomes one segment); every
+// dropped point stays within the tolerance of the result. llvmpipe pays
+// about the same for each segment's triangles whatever their length.
+void DropCollinear(std::vector<ImVec2>* pts, float tolerance_px);
 
 // Draws into `rect` (screen pixels) on the list.
 void DrawPlot(ImDrawList* dl, ImVec2 min, ImVec2 max, const PlotSpec& spec, float font_scale = 1.0f);
@@ -43,7 +73,8 @@ void DrawPlot(ImDrawList* dl, ImVec2 min, ImVec2 max, const PlotSpec& spec, floa
 // `min_gap` of axis units, so 3 to `max_ticks` ticks where the span allows.
 std::vector<float> AxisTicks(float lo, float hi, int max_ticks, float min_gap = 0);
 
-// Range [lo, hi] that holds the data with 10 % margin, at least `min_span`.
+// Range [lo, hi] that holds the data with 10 % margin, at least `min_span`
+// (points a series marks inactive are left out).
 void AutoRange(const std::vector<PlotSeries>& series, float min_span, float* lo, float* hi);
 
 }  // namespace lksim

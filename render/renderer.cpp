@@ -196,8 +196,9 @@ void Renderer::BindFramebuffer() const {
 void Renderer::Draw(const Scene& scene, const std::vector<ScreenBox>& covered) {
   glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_ ? msaa_fbo_ : fbo_);
   glViewport(0, 0, width_, height_);
-  glClearColor(0.62f, 0.76f, 0.92f, 1);  // sky; the scene brings its own grass
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // Depth only: every pixel gets the ground, a car or the sky (drawn last
+  // where nothing else is), so clearing the colour would be a wasted pass.
+  glClear(GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
@@ -231,7 +232,21 @@ void Renderer::Draw(const Scene& scene, const std::vector<ScreenBox>& covered) {
                scene.ground.data(), GL_STREAM_DRAW);
   // The ground layers are coplanar-ish: later layers (markings, trail) win ties.
   glDepthFunc(GL_LEQUAL);
+  glUniform1f(glGetUniformLocation(flat_program_, "u_alpha"), 1.0f);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.ground.size()));
+  if (!scene.overlay.empty()) {
+    // Translucent, over the ground and under the car (drawn before it, with
+    // depth writes off so that the car still covers it).
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.overlay.size() * sizeof(ColoredVertex)),
+                 scene.overlay.data(), GL_STREAM_DRAW);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    glUniform1f(glGetUniformLocation(flat_program_, "u_alpha"), 0.6f);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.overlay.size()));
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
 
   glUseProgram(mesh_program_);
   SetMat4(mesh_program_, "u_view_projection", vp);

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "render/ground_detail.h"
 #include "road/road_drawing.h"
 
 namespace lksim {
@@ -10,7 +11,6 @@ namespace {
 
 constexpr float kAsphalt[3] = {0.30f, 0.30f, 0.32f};
 constexpr float kGrass[3] = {0.32f, 0.52f, 0.28f};
-constexpr float kGrassDark[3] = {0.29f, 0.48f, 0.25f};
 constexpr float kWarnGlow[3] = {1.0f, 0.72f, 0.12f};      // LDW warning: the line glows amber
 constexpr float kDepartedGlow[3] = {1.0f, 0.25f, 0.15f};  // crossed: red
 constexpr float kShadow[3] = {0.14f, 0.14f, 0.15f};
@@ -192,7 +192,8 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
     s_hi = now.station_m + 220;
   } else {
     const float w = cam.top_view_width_m, h = w / aspect;
-    sc.eye = Vec3f(static_cast<float>(v.x_m), static_cast<float>(v.y_m), 100);
+    const float lead = cam.top_view_lead * 0.5f * std::min(w, h);
+    sc.eye = Vec3f(static_cast<float>(v.x_m + lead * std::cos(v.yaw_rad)), static_cast<float>(v.y_m + lead * std::sin(v.yaw_rad)), 100);
     sc.view = LookAt(sc.eye, Vec3f(sc.eye.x(), sc.eye.y(), 0), Vec3f(0, 1, 0));
     sc.projection = Orthographic(-w / 2, w / 2, -h / 2, h / 2, 1, 200);
     sc.fog_start_m = 1e6f, sc.fog_end_m = 2e6f;
@@ -206,19 +207,37 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
   shift(0, 3) = 2 * cam.view_centre_x - 1;
   sc.projection = shift * sc.projection;
 
-  // Grass in 50 m tiles of two greens, fixed to the ground (they stream past
-  // at speed), under everything else.
+  // Grass: plain 50 m tiles to the horizon (finer ones cost llvmpipe
+  // triangle setup), with a mottled field of 3 m cells where the camera
+  // looks closely (ground_detail.h). Appended to the ground last: drawn
+  // after the road, the trees and the posts, its hidden fragments fail the
+  // depth test before llvmpipe shades them (drawn first, every pixel under
+  // the road was filled twice more).
+  std::vector<ColoredVertex> grass;
   {
-    // 50 m tiles: finer ones cost llvmpipe frame rate (triangle setup).
+    GrassPatch field;
+    field.x_m = static_cast<float>(v.x_m), field.y_m = static_cast<float>(v.y_m);
+    if (cam.kind == CameraKind::kChase) {
+      field.heading_rad = static_cast<float>(v.yaw_rad);
+    } else if (cam.kind == CameraKind::kOrbit) {
+      field.behind_m = field.ahead_m = field.side_m = 60, field.cell_m = 2.5f;
+    } else {
+      // The whole view, at cells no smaller than 1/60 of its width.
+      const float w = cam.top_view_width_m, h = w / aspect;
+      field.x_m = sc.eye.x(), field.y_m = sc.eye.y();
+      field.behind_m = field.ahead_m = 0.5f * w + 14, field.side_m = 0.5f * h + 14;
+      field.cell_m = std::max(1.5f, w / 60);
+    }
+    if (cam.ground_detail) AddGrassField(grass, field, -0.015f, kGrass);
+    // Beyond it plain 50 m tiles to the fog (the fog is per vertex: the
+    // tiles carry it outward).
     constexpr float kTile = 50, kReach = 350;
     const float gx = std::floor(static_cast<float>(v.x_m) / kTile) * kTile;
     const float gy = std::floor(static_cast<float>(v.y_m) / kTile) * kTile;
     for (float x = gx - kReach; x < gx + kReach; x += kTile)
       for (float y = gy - kReach; y < gy + kReach; y += kTile) {
-        const bool odd = (static_cast<int>(std::floor(x / kTile)) + static_cast<int>(std::floor(y / kTile))) & 1;
-        const float* c = odd ? kGrass : kGrassDark;
         const Eigen::Vector2f q[4] = {{x, y}, {x + kTile, y}, {x, y + kTile}, {x + kTile, y + kTile}};
-        for (int i : {0, 1, 2, 2, 1, 3}) sc.ground.push_back({q[i].x(), q[i].y(), -0.02f, c[0], c[1], c[2]});
+        for (int i : {0, 1, 2, 2, 1, 3}) grass.push_back({q[i].x(), q[i].y(), -0.02f, kGrass[0], kGrass[1], kGrass[2]});
       }
   }
   // The stretches of road in view, found once for the lanes, marks and posts.
@@ -237,16 +256,52 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
     for (const NetworkRoad& r : road.network().roads)
       for (const auto& range : RoadRangesNear(r, v.x_m, v.y_m, reach)) in_view.push_back({&r, range.first, range.second, false});
   }
-  // Every lane and its marks, as the road says; roadside posts every 50 m,
-  // 0.75 m beyond the outermost lane: on a straight they show the speed.
+  // Every lane and its marks, as the road says; delineator posts 0.75 m
+  // beyond the outermost lane, 50 m apart on a straight and closer in
+  // curves (DelineatorSpacing): on a straight they show the speed.
   RoadDrawing drawing;
   std::vector<std::pair<double, double>> posts;
   for (const Stretch& st : in_view) {
     DrawRoad(*st.road, st.s0, st.s1, 1.0, st.extend, &drawing);
-    const auto more = RoadPosts(*st.road, st.s0, st.s1, 50.0, 0.75, st.extend);
+    const auto more = RoadPosts(*st.road, st.s0, st.s1, 0.75, st.extend);
     posts.insert(posts.end(), more.begin(), more.end());
   }
-  for (const LaneQuad& q : drawing.lanes) AddQuad(sc.ground, q.quad, 0.0f, LaneColour(q.type));
+  // Mottled surfaces, split finely only near the car (far pieces are a
+  // few pixels: one per lane is enough there).
+  for (const LaneQuad& q : drawing.lanes) {
+    const double dx = 0.5 * (q.quad.x[0] + q.quad.x[3]) - v.x_m, dy = 0.5 * (q.quad.y[0] + q.quad.y[3]) - v.y_m;
+    const double d2 = dx * dx + dy * dy;
+    const float piece = d2 < 30.0 * 30.0 ? 1.2f : 1e3f;
+    if (cam.ground_detail)
+      AddMottledQuad(sc.ground, q.quad, 0.0f, LaneColour(q.type), 0.3f, piece);
+    else
+      AddQuad(sc.ground, q.quad, 0.0f, LaneColour(q.type));
+  }
+  // Trees and bushes beside a lone road (a map's other roads could stand
+  // where they would), in 12 m slots on each side, each slot's own hash
+  // deciding what stands there, how far out and how tall.
+  if (cam.ground_detail && road.network().roads.size() == 1)
+    for (const Stretch& st : in_view) {
+      constexpr double kSlot = 12.0;
+      for (double k = std::ceil(st.s0 / kSlot); k * kSlot <= st.s1; k += 1) {
+        const int slot = static_cast<int>(k);
+        for (int side : {1, -1}) {
+          const float pick = Hash01(slot, side * 3), out_m = 4.5f + 22 * Hash01(slot, side * 5 + 1);
+          if (pick > 0.6f) continue;
+          const double s = k * kSlot + 7 * Hash01(slot, side * 7 + 2);
+          if (!st.extend && (s < 0 || s > st.road->length_m)) continue;
+          const RoadsideOffsets edge = RoadsideAt(*st.road, s);
+          const double t = side > 0 ? edge.left_m + out_m : edge.right_m - out_m;
+          const float x = static_cast<float>(edge.pose.x_m - t * std::sin(edge.pose.heading_rad));
+          const float y = static_cast<float>(edge.pose.y_m + t * std::cos(edge.pose.heading_rad));
+          if (std::hypot(x - v.x_m, y - v.y_m) > 130) continue;  // beyond, a tree is a few pixels
+          if (pick < 0.42f)
+            AddTree(sc.ground, x, y, 5.5f + 5 * Hash01(slot, side * 11 + 3), Hash01(slot, side * 13 + 4));
+          else
+            AddBush(sc.ground, x, y, 0.7f + 0.6f * Hash01(slot, side * 17 + 5));
+        }
+      }
+    }
   for (const MarkQuad& q : drawing.marks) AddQuad(sc.ground, q.quad, 0.012f, q.yellow ? kYellow : kWhite);
   for (const auto& [x, y] : posts) Post(sc.ground, static_cast<float>(x), static_cast<float>(y));
   // The LDW cue: the boundary about to be crossed glows amber (red once
@@ -286,7 +341,8 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
       }
     }
   }
-  Ribbon(sc.ground, trail, 0.07f, 0.02f, kTrail);
+  // The path driven: a thin translucent line (the renderer blends `overlay`).
+  Ribbon(sc.overlay, trail, 0.04f, 0.02f, kTrail);
   // On a route through junctions, the way it goes: the kept lane's centre
   // 3 to 80 m ahead (a road with no junction needs no such hint).
   if (!road.junctions_passed().empty()) {
@@ -336,6 +392,8 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
     sc.targets[i].motorcycle = o.type == TargetType::kMotorcycle;
     sc.targets[i].wheel_angle_rad = static_cast<float>(std::fmod(travelled / 0.31, 2 * 3.14159265358979323846));
   }
+
+  sc.ground.insert(sc.ground.end(), grass.begin(), grass.end());
 
   // Vehicle body and wheels: steered front wheels, all spinning with their omega.
   sc.body_pose = Pose(v.x_m, v.y_m, 0, v.yaw_rad);

@@ -26,11 +26,17 @@ struct CameraSpec {
   CameraKind kind = CameraKind::kChase;
   int width_px = 1280, height_px = 720;
   float top_view_width_m = 60;  // top view: metres across the image width
+  // Top view: the view's centre leads the car along its heading by this
+  // share of half the view's smaller side, so the path ahead shows.
+  float top_view_lead = 0.4f;
   float orbit_yaw_rad = 2.4f, orbit_pitch_rad = 0.35f, orbit_distance_m = 12;  // orbit: about the car
   // Where the car (the point looked at) lands across the image, as a share
   // of its width: 0.5 the middle; the HUD moves it to the middle of the
   // space its charts leave (HudFreeCentreX).
   float view_centre_x = 0.5f;
+  // The ground's detail (mottled asphalt and grass, patches) and the trees
+  // and bushes; off: flat colours, for analytic pixel checks and diagrams.
+  bool ground_detail = true;
 };
 
 // Another road user to draw: its outline's place and size (the renderer fits
@@ -44,7 +50,8 @@ struct TargetDraw {
 struct Scene {
   Mat4f view = Mat4f::Identity(), projection = Mat4f::Identity();
   Vec3f eye = Vec3f::Zero();
-  std::vector<ColoredVertex> ground;  // flat geometry, triangles: road, markings, trail, path, markers
+  std::vector<ColoredVertex> ground;  // flat geometry, triangles: road, markings, path, markers, trees
+  std::vector<ColoredVertex> overlay;  // the same, drawn translucent over the ground: the trail
   Mat4f body_pose = Mat4f::Identity();        // model -> ground frame
   std::array<Mat4f, 4> wheel_pose{};          // wheel model (centred on its hub) -> ground frame
   std::vector<TargetDraw> targets;            // other road users (their footprints are in `ground`)

@@ -147,6 +147,9 @@ VehicleModel LoadVehicleModel(const std::string& path, const std::array<Vec3f, 4
   return Load(path, hubs, true);
 }
 
-VehicleModel LoadRigidModel(const std::string& path) { return Load(path, {}, false); }
+VehicleModel LoadRigidModel(const std::string& path) {
+  const std::array<Vec3f, 4> no_hubs{Vec3f::Zero(), Vec3f::Zero(), Vec3f::Zero(), Vec3f::Zero()};
+  return Load(path, no_hubs, false);
+}
 
 }  // namespace lksim

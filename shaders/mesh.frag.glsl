@@ -1,6 +1,8 @@
 #version 330 core
-// A key light (the sun) with Blinn-Phong highlights, and an ambient that is
-// sky blue from above and ground green from below (a hemisphere light).
+// A key light (the sun) with Blinn-Phong highlights, an ambient that is sky
+// blue from above and ground green from below (a hemisphere light), and a
+// soft fill from the camera's side so faces turned from the sun (the car's
+// tail in the chase view, its shaded flank) keep their colour.
 in vec3 v_normal;
 in vec3 v_world;
 uniform vec3 u_color;
@@ -19,6 +21,8 @@ void main() {
   float spec = u_shininess > 0.0 ? pow(max(dot(n, half_vector), 0.0), u_shininess) : 0.0;
   vec3 sky = vec3(0.62, 0.74, 0.92), ground = vec3(0.30, 0.34, 0.26);
   vec3 ambient = mix(ground, sky, 0.5 + 0.5 * n.z) * 0.45;
-  vec3 lit = u_color * (ambient + 0.75 * lambert * vec3(1.0, 0.97, 0.9)) + u_specular * spec * vec3(1.0);
+  float fill = 0.3 * max(dot(n, to_eye), 0.0);
+  vec3 lit = u_color * (ambient + 0.75 * lambert * vec3(1.0, 0.97, 0.9) + fill * vec3(0.92, 0.95, 1.0)) +
+             u_specular * spec * vec3(1.0);
   frag_color = vec4(mix(lit, u_color, u_emissive), 1.0);
 }

@@ -12,6 +12,7 @@ add_executable(lksim_tests
   test_paper_cases.cpp
   test_render.cpp
   test_gui_logic.cpp
+  test_hud_charts.cpp
   test_properties.cpp
   test_faults.cpp
   test_soak.cpp

@@ -31,6 +31,48 @@ TEST(Session, HandsOffZeroesEveryTorqueSource) {
   EXPECT_EQ(s.DriverTorque(), 0.0);
 }
 
+// The window's default is the user driving: the scenario's scripted torque
+// (+1.5 N m from 3.1 s in case 1) acts only when turned on.
+TEST(Session, FreeDriveByDefaultScriptOnlyWhenAsked) {
+  Session s = MakeSession();
+  EXPECT_FALSE(s.input.use_script);
+  EXPECT_TRUE(s.HasScript());
+  while (s.state().time_s < 3.5) s.StepOnce();
+  EXPECT_NEAR(s.ScriptTorque(), 1.5, 1e-9);
+  EXPECT_EQ(s.DriverTorque(), 0.0);
+  s.input.use_script = true;
+  EXPECT_NEAR(s.DriverTorque(), 1.5, 1e-9);
+}
+
+// The history timeline: scrub back to 2 s and forward to 4 s of a 5 s run
+// (the buffered states, bit for bit), then running on from 3 s drops the
+// old future: the timeline then ends at the new present.
+TEST(Session, TimelineScrubsBothWaysAndRunningOnTakesANewCourse) {
+  Session s = MakeSession();
+  State at4;
+  while (s.state().time_s < 5.0 - 1e-9) {
+    s.StepOnce();
+    if (std::fabs(s.state().time_s - 4.0) < 1e-9) at4 = s.state();
+  }
+  const double end = s.state().time_s;
+  s.Scrub(2.0);
+  EXPECT_TRUE(s.paused);
+  EXPECT_TRUE(s.Scrubbing());
+  EXPECT_NEAR(s.state().time_s, 2.0, 1e-9);
+  EXPECT_NEAR(s.History().back().time_s, 2.0, 1e-9);
+  EXPECT_NEAR(s.TimelineEnd(), end, 1e-9);
+  s.Scrub(4.0);
+  EXPECT_NEAR(s.state().time_s, 4.0, 1e-9);
+  EXPECT_EQ(s.state().vehicle.y_m, at4.vehicle.y_m);
+  EXPECT_EQ(s.state().vehicle.yaw_rad, at4.vehicle.yaw_rad);
+  s.Scrub(3.0);
+  s.input.slider_nm = 2;  // a different driver from here
+  s.StepOnce();
+  EXPECT_FALSE(s.Scrubbing());
+  EXPECT_NEAR(s.TimelineEnd(), 3.0 + s.params().dt_s, 1e-9);
+  EXPECT_LE(s.TimelineStart(), 3.0);
+}
+
 TEST(Session, HeldArrowRampsToTheLevel) {
   Session s = MakeSession();
   s.input.use_script = false;
@@ -368,7 +410,9 @@ TEST(PlotTicks, ThreeToFiveOnYAndXLabelsThatDoNotRunTogether) {
       const float px = (t[i] - t[i - 1]) / (fx.x_max - fx.x_min) * width;
       EXPECT_GE(px, 0.5f * (ImGui::CalcTextSize(a).x + ImGui::CalcTextSize(b).x) + font * 0.99f) << width;
     }
-    if (width >= 400) EXPECT_GE(t.size(), 4u);  // room for more, more are shown
+    if (width >= 400) {
+      EXPECT_GE(t.size(), 4u);  // room for more, more are shown
+    }
   }
   // y on the HUD's short charts: at least 3 wherever a label and a half fits thrice.
   PlotSpec steer;

@@ -168,8 +168,11 @@ TEST(Scene, LookAtPointLandsAtTheViewCentre) {
     cam.view_centre_x = 0.3f;
     const Scene s = BuildScene(sc.params, t, {}, cam);
     const float c = std::cos(0.3f), sn = std::sin(0.3f);
+    // The top view leads the car along its heading by 0.4 of half its
+    // smaller side: 0.4 * 0.5 * 60 m * 720 / 1280 = 6.75 m.
+    const float lead = 0.4f * 0.5f * 60.0f * 720.0f / 1280.0f;
     const Eigen::Vector4f target = kind == CameraKind::kChase ? Eigen::Vector4f(5 + 8 * c, 8 * sn, 0.5f, 1)
-                                   : kind == CameraKind::kTop ? Eigen::Vector4f(5, 0, 0, 1)
+                                   : kind == CameraKind::kTop ? Eigen::Vector4f(5 + lead * c, lead * sn, 0, 1)
                                                               : Eigen::Vector4f(5, 0, 0.6f, 1);
     const Eigen::Vector4f clip = s.projection * s.view * target;
     EXPECT_NEAR(clip.x() / clip.w(), 2 * 0.3 - 1, 1e-4) << static_cast<int>(kind);
@@ -198,7 +201,7 @@ TEST(RenderPixels, LaneLinesLandWhereTheGeometrySays) {
   const std::string dir = test::TempDir();
   std::string out;
   ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --at 0 --camera top --top-width 64 --size 1280x720 "
-                                 "--no-hud --png " + dir + "/top.png", &out), 0) << out;
+                                 "--no-hud --plain-ground --png " + dir + "/top.png", &out), 0) << out;
   const Image img = LoadPng(dir + "/top.png");
   const int cx = 100;  // a column 27 m behind the car: road only
   auto is_white = [&](int y) { const auto* p = Pixel(img, cx, y); return p[0] > 200 && p[1] > 200 && p[2] > 200; };
@@ -225,7 +228,7 @@ TEST(RenderPixels, MsaaEdgesCarryTheCoveredShare) {
   for (const char* m : {"0", "4"}) {
     std::string out;
     ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --at 0 --camera top --top-width 64 --size 1280x720 "
-                                   "--no-hud --msaa " + m + " --png " + dir + "/top" + m + ".png", &out), 0) << out;
+                                   "--no-hud --plain-ground --msaa " + m + " --png " + dir + "/top" + m + ".png", &out), 0) << out;
   }
   const Image plain = LoadPng(dir + "/top0.png"), msaa = LoadPng(dir + "/top4.png");
   const int cx = 100, y0 = 318, y1 = 332;  // across the line at row 325, inside the 10 px shoulder
@@ -451,21 +454,29 @@ TEST(RenderCli, BadArgumentsAndNoDisplayNeeded) {
   EXPECT_TRUE(fs::exists(dir + "/a.png"));
 }
 
-// The motion cue: on a straight at 20 km/h, two chase frames 1 s apart must
-// differ clearly below the horizon (grass tiles and posts stream past). The
-// scene before the posts and tiles changed 0.45 % of those pixels; now about
-// 18 %. The bar, 5 %, sits well between. The sky above must not change.
+// The motion cue (issue 20): on a straight at 20 km/h, two chase frames 1 s
+// apart must change at least 5 % of the ground's pixels below the horizon by
+// more than 24 levels (the mottled ground and the roadside stream past).
+// With flat colours the same frames change under 1 % (the posts and the
+// trail alone): the detail is what carries the motion. Measured: about
+// 10 % with the detail, 0.3 % without. The sky, where it shows in both
+// frames, does not change (beyond a level's rounding).
 TEST(RenderCli, ChaseFramesShowMotionOnAStraight) {
   const std::string dir = test::TempDir();
-  Image a, b;
-  std::string err;
-  for (const auto& [at, img] : {std::pair<const char*, Image*>{"0.5", &a}, {"1.5", &b}}) {
-    std::string out;
-    ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --no-hud --size 640x360 --at " + at + " --png " + dir +
-                             "/f" + at + ".png", &out), 0) << out;
-    ASSERT_TRUE(DecodePng(ReadFile(dir + "/f" + at + ".png"), img, &err)) << err;
-  }
-  auto changed = [&](int y0, int y1) {
+  auto frames = [&](const std::string& flags, Image* a, Image* b) {
+    std::string err;
+    for (const auto& [at, img] : {std::pair<const char*, Image*>{"1", a}, {"2", b}}) {
+      std::string out;
+      const std::string png = dir + "/f" + at + (flags.empty() ? "" : "_plain") + ".png";
+      ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --no-hud --size 1280x720 " + flags + " --at " + at +
+                               " --png " + png, &out), 0) << out;
+      ASSERT_TRUE(DecodePng(ReadFile(png), img, &err)) << err;
+    }
+  };
+  // The chase camera looks 10.3 deg down (eye 3.6 m up, 9 m behind; target
+  // 0.5 m up, 8 m ahead) with a 0.9 rad vertical field: the horizon is row
+  // 360 * (1 - tan(10.3 deg) / tan(0.45)) = 224; the ground from row 240.
+  auto changed = [](const Image& a, const Image& b, int y0, int y1, int levels) {
     long n = 0, total = 0;
     for (int y = y0; y < y1; ++y)
       for (int x = 0; x < a.width; ++x, ++total) {
@@ -474,12 +485,25 @@ TEST(RenderCli, ChaseFramesShowMotionOnAStraight) {
           const size_t i = 4 * (static_cast<size_t>(y) * a.width + x) + c;
           d = std::max(d, std::abs(static_cast<int>(a.rgba[i]) - static_cast<int>(b.rgba[i])));
         }
-        n += d > 10;
+        n += d > levels;
       }
     return static_cast<double>(n) / static_cast<double>(total);
   };
-  EXPECT_GT(changed(200, 360), 0.05);  // the ground, below the horizon (y ~ 118 at this size)
-  EXPECT_EQ(changed(0, 100), 0.0);     // the sky
+  Image a, b, pa, pb;
+  frames("", &a, &b);
+  frames("--plain-ground", &pa, &pb);
+  EXPECT_GE(changed(a, b, 240, 720, 24), 0.05);
+  EXPECT_LT(changed(pa, pb, 240, 720, 24), 0.01);
+  long sky_changed = 0;
+  for (int y = 0; y < 224; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const uint8_t* p = &a.rgba[4 * (static_cast<size_t>(y) * a.width + x)];
+      const uint8_t* q = &b.rgba[4 * (static_cast<size_t>(y) * a.width + x)];
+      const bool sky = p[2] > p[0] + 40 && q[2] > q[0] + 40;  // blue in both (not a tree's crown)
+      // (one level of rounding: the sky's rays come from the moving camera's inverse)
+      if (sky && std::max({std::abs(p[0] - q[0]), std::abs(p[1] - q[1]), std::abs(p[2] - q[2])}) > 1) ++sky_changed;
+    }
+  EXPECT_EQ(sky_changed, 0);
 }
 
 }  // namespace

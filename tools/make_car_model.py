@@ -178,9 +178,15 @@ for sgn in (1, -1):
 lines.append("o details")
 box(-2.275, -2.24, -0.26, 0.26, 0.46, 0.58, "plate")
 box(1.675, 1.70, -0.30, 0.30, 0.36, 0.44, "underbody")  # front grille
+# The door mirrors: a housing on an arm, both rooted inside the door's top
+# (the body's half-width there is about 0.72 m, the beltline 0.94 m).
 for sgn in (1, -1):
-    ya, yb = sorted((0.76 * sgn, 0.90 * sgn))
-    box(0.40, 0.50, ya, yb, 0.98, 1.08, "paint")
+    ya, yb = sorted((0.68 * sgn, 0.80 * sgn))
+    box(0.42, 0.50, ya, yb, 0.92, 0.97, "paint")  # the arm
+    ya, yb = sorted((0.78 * sgn, 0.90 * sgn))
+    box(0.40, 0.50, ya, yb, 0.93, 1.04, "paint")  # the housing
+    ya, yb = sorted((0.785 * sgn, 0.895 * sgn))
+    box(0.395, 0.40, ya, yb, 0.94, 1.03, "glass")  # its glass, facing back
 
 
 # --- wheels -----------------------------------------------------------------

@@ -41,7 +41,7 @@ void OnSignal(int) { g_quit = true; }
 
 const char* kHelp = R"(usage: lksim-gui [SCENARIO] [--log FILE] [--size WxH] [--screenshot-dir DIR] [--bench-frames N]
                  [--record FILE.mp4] [--quit-at T] [--speed X] [--open-panels] [--hide-panels]
-                 [--layout-json FILE] [--msaa N]
+                 [--layout-json FILE] [--msaa N] [--scripted]
 
 The interactive lane keeping simulator (docs/user-guide.md). Default scenario:
 paper_case1_straight; drop a scenario file on the window to load it.
@@ -65,6 +65,8 @@ F1 key help, Esc or Ctrl+Q quit.
   --quit-at T        quit cleanly once the simulated time reaches T s (or the
                      run pauses at its end), the recording finished
   --speed X          start at X times real time (0.1-10, the speed slider)
+  --scripted         start with the scenario's scripted driver on (its torque
+                     and indicator tables; off, the user drives alone)
 )";
 
 struct App {
@@ -152,11 +154,14 @@ void DropCallback(GLFWwindow*, int count, const char** paths) {
   if (g_app && count > 0) g_app->ui.load_request = paths[0];
 }
 
-// Orbit camera: drag with the right mouse button, zoom with the wheel.
+// The wheel zooms: the orbit camera's distance, the top view's width (the
+// orbit camera also turns with the right mouse button).
 void ScrollCallback(GLFWwindow*, double, double dy) {
   if (!g_app || (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse)) return;
   auto& c = g_app->ui.camera;
-  c.orbit_distance_m = std::clamp(c.orbit_distance_m * static_cast<float>(std::pow(0.9, dy)), 3.0f, 80.0f);
+  const float k = static_cast<float>(std::pow(0.9, dy));
+  if (c.kind == CameraKind::kTop) c.top_view_width_m = std::clamp(c.top_view_width_m * k, 12.0f, 400.0f);
+  else c.orbit_distance_m = std::clamp(c.orbit_distance_m * k, 3.0f, 80.0f);
 }
 
 void Joystick(App& app) {
@@ -190,7 +195,7 @@ int Run(const std::vector<std::string>& args) {
   const CliArgs a(args,
                   {"--log", "--size", "--screenshot-dir", "--bench-frames", "--record", "--quit-at", "--speed",
                    "--layout-json", "--msaa"},
-                  {"--help", "--open-panels", "--hide-panels"});
+                  {"--help", "--open-panels", "--hide-panels", "--scripted"});
   if (a.Has("--help")) {
     std::cout << kHelp;
     return 0;
@@ -221,6 +226,7 @@ int Run(const std::vector<std::string>& args) {
   app.session = std::make_unique<Session>(
       LoadScenario(a.positionals().empty() ? DefaultScenarioPath() : a.positionals()[0]));
   for (const auto& path : EmbeddedScenarioPaths()) app.ui.scenarios.push_back(path);
+  app.session->input.use_script = a.Has("--scripted");
   app.session->speed_factor = a.Number("--speed", 1.0);
   if (!(app.session->speed_factor >= 0.1 && app.session->speed_factor <= 10)) throw UsageError{"--speed must be 0.1-10"};
   if (const auto log = a.Value("--log")) app.session->OpenLog(*log);

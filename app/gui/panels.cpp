@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "lks/assist.h"
+#include "render/hud.h"
 #include "panel_widgets.h"
 #include "tyre_explorer.h"
 
@@ -70,6 +71,13 @@ void SimulationBody(Session& s, UiState& ui) {
   if (ImGui::Button("Reset (R)")) s.Reset();
   SameLineIfFits(ButtonWidth("Back 2 s (B)"));
   if (ImGui::Button("Back 2 s (B)")) s.Rewind(2.0);
+  // The history timeline: drag to see any moment of the last 10 s (the run
+  // pauses; running on from a moment gives it a new future).
+  PushWidthForLabels({"history"});
+  float when = static_cast<float>(s.state().time_s);
+  const float lo = static_cast<float>(s.TimelineStart()), hi = static_cast<float>(s.TimelineEnd());
+  if (ImGui::SliderFloat("history", &when, lo, std::max(hi, lo + 0.01f), "%.1f s")) s.Scrub(when);
+  ImGui::PopItemWidth();
   PushWidthForLabels({"time scale"});
   float speed = static_cast<float>(s.speed_factor);
   if (ImGui::SliderFloat("time scale", &speed, 0.1f, 10.0f, "%.1fx", ImGuiSliderFlags_Logarithmic)) s.speed_factor = speed;
@@ -122,7 +130,15 @@ void SteeringWheelWidget(Session& s, UiState& ui) {
 
 void DriverBody(Session& s, UiState& ui) {
   ImGui::Checkbox("hands off (H)", &s.input.hands_off);
-  ImGui::Checkbox("scenario torque table", &s.input.use_script);
+  // The scenario's scripted driver: off by default (the user drives); on,
+  // it adds its torque and says what it adds now.
+  if (s.HasScript()) {
+    ImGui::Checkbox("scripted driver (scenario tables)", &s.input.use_script);
+    if (s.input.use_script)
+      ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "  script adds %+.2f N m now", s.ScriptTorque());
+  } else {
+    ImGui::TextDisabled("no scripted driver in this scenario");
+  }
   // The turn indicator (Q / E). The middle choice leaves the scenario's
   // table in charge while that table is used, and says so.
   ImGui::TextUnformatted("indicator");
@@ -231,6 +247,24 @@ void TuningBody(Session& s) {
   if (ImGui::Button("restore the file's values (R)")) s.Reset();
 }
 
+// While the scenario's scripted driver steers, the view says so, under the
+// HUD's status box: amber, with the torque it adds now.
+void ScriptMarker(const Session& s, const UiState& ui) {
+  if (!s.input.use_script || !s.HasScript()) return;
+  const PixelRect& v = ui.layout.view;
+  const ScreenBox status = HudBoxes(static_cast<int>(v.width()), static_cast<int>(v.y1 - v.y0)).back();
+  char text[64];
+  std::snprintf(text, sizeof text, "SCRIPTED DRIVER  %+.2f N m", s.ScriptTorque());
+  const float fs = ImGui::GetFontSize();
+  const ImVec2 a(v.x0 + status.x0, v.y0 + status.y1 + 0.5f * fs);
+  const ImVec2 b(a.x + ImGui::CalcTextSize(text).x + 1.2f * fs, a.y + 1.6f * fs);
+  ImDrawList* fg = ImGui::GetForegroundDrawList();
+  const bool pushing = std::fabs(s.ScriptTorque()) > 1e-6;
+  fg->AddRectFilled(a, b, pushing ? IM_COL32(150, 95, 10, 235) : IM_COL32(60, 45, 15, 220), 3);
+  fg->AddRect(a, b, IM_COL32(255, 200, 80, 255), 3);
+  fg->AddText(ImVec2(a.x + 0.6f * fs, a.y + 0.3f * fs), IM_COL32(255, 235, 190, 255), text);
+}
+
 // Bottom left of the view, clear of the HUD's charts on the right: the
 // notices still on screen, fading out over their last half second.
 void Notices(UiState& ui) {
@@ -303,8 +337,22 @@ void Notify(UiState& ui, std::string text, bool error) {
   ui.notices.push_back({std::move(text), error, -1});
 }
 
+float PanelScale(float w, float h) {
+  const float k = std::clamp(std::min(w / 1280.0f, h / 800.0f), 1.0f, 1.6f);
+  return std::round(k * 20) / 20;  // in steps of 0.05: a resize by a pixel keeps the style
+}
+
 void DrawPanels(Session& s, UiState& ui) {
   const ImVec2 size = ImGui::GetIO().DisplaySize;
+  const float scale = PanelScale(size.x, size.y);
+  if (scale != ui.panel_scale || ImGui::GetIO().FontGlobalScale != scale) {
+    ImGuiStyle style;
+    ImGui::StyleColorsDark(&style);
+    style.ScaleAllSizes(scale);
+    ImGui::GetStyle() = style;
+    ImGui::GetIO().FontGlobalScale = scale;
+    ui.panel_scale = scale;
+  }
   ui.layout = ComputeDockLayout(size.x, size.y, ui.show_left, ui.show_right);
   ui.panels.clear();
   if (BeginColumn("Left column", ui.layout.left)) {
@@ -319,6 +367,7 @@ void DrawPanels(Session& s, UiState& ui) {
     ImGui::End();
   }
   Notices(ui);
+  ScriptMarker(s, ui);
   if (ui.show_help) KeyHelp(ui);
 }
 

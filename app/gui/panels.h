@@ -33,8 +33,20 @@ struct PanelRect {
   float body_y0 = 0;
 };
 
+// The panels' scale: their text and spacing grow with the window as the
+// HUD's do, 1x up to 1280x800, then with the smaller of the two ratios, at
+// most 1.6x.
+float PanelScale(float width_px, float height_px);
+
 struct UiState {
-  CameraSpec camera;
+  // The window's camera; its top view starts 36 m across (the car ~100 px
+  // long in a 1280 px window), the wheel zooms it.
+  CameraSpec camera = [] {
+    CameraSpec c;
+    c.top_view_width_m = 36;
+    return c;
+  }();
+  float panel_scale = 1.0f;  // the scale the style was last set to
   std::vector<std::string> scenarios;  // the picker's entries
   int scenario_index = -1;
   std::string load_request;            // set by the picker or a dropped file: the main loop loads it

@@ -18,6 +18,7 @@ void Session::Load(Scenario sc) {
 }
 
 void Session::Reset() {
+  scrub_history_.clear();
   runner_ = Runner(sc_);
   halted_.clear();
   at_duration_ = past_duration_ = false;
@@ -32,10 +33,19 @@ void Session::Reset() {
 
 double Session::DriverTorque() const {
   if (input.hands_off) return 0;
-  const Params& p = runner_.params();
   double th = input.key_torque_nm + input.slider_nm + input.wheel_drag_nm + input.joystick_nm;
-  if (input.use_script) th += p.driver_torque_nm.At(runner_.state().time_s + 0.5 * p.dt_s);
+  if (input.use_script) th += ScriptTorque();
   return std::clamp(th, -50.0, 50.0);
+}
+
+double Session::ScriptTorque() const {
+  const Params& p = runner_.params();
+  return p.driver_torque_nm.At(runner_.state().time_s + 0.5 * p.dt_s);
+}
+
+bool Session::HasScript() const {
+  const Params& p = runner_.params();
+  return p.driver_torque_nm.kind != Profile::Kind::kZero || !p.indicator.empty();
 }
 
 int Session::Indicator() const {
@@ -44,6 +54,7 @@ int Session::Indicator() const {
 }
 
 void Session::StepPhysics() {
+  EndScrub();
   if (!halted_.empty()) return;
   const double dt = runner_.params().dt_s;
   // The arrow keys ramp the keyboard torque towards +-level.
@@ -143,7 +154,30 @@ int Session::AdvanceTo(double time_s) {
 
 void Session::StepOnce() { StepPhysics(); }
 
+void Session::Scrub(double time_s) {
+  if (!Scrubbing()) scrub_history_ = history_;
+  paused = true;
+  size_t i = rewind_.size() - 1;
+  while (i > 0 && rewind_[i].time_s > time_s + 1e-9) --i;
+  runner_.Restore(rewind_[i]);
+  halted_.clear();
+  at_duration_ = false;
+  const double now = runner_.state().time_s;
+  auto end = std::upper_bound(scrub_history_.begin(), scrub_history_.end(), now + 1e-9,
+                              [](double t, const Telemetry& x) { return t < x.time_s; });
+  history_.assign(scrub_history_.begin(), std::max(end, scrub_history_.begin() + 1));
+  debt_s_ = 0;
+}
+
+void Session::EndScrub() {
+  if (!Scrubbing()) return;
+  const double now = runner_.state().time_s;
+  while (rewind_.size() > 1 && rewind_.back().time_s > now + 1e-9) rewind_.pop_back();
+  scrub_history_.clear();
+}
+
 void Session::Rewind(double seconds) {
+  EndScrub();
   const double target = runner_.state().time_s - seconds;
   while (rewind_.size() > 1 && rewind_.back().time_s > target + 1e-9) rewind_.pop_back();
   runner_.Restore(rewind_.back());

@@ -17,7 +17,10 @@ namespace lksim {
 // Driver torque sources (N m, positive steers left), combined each step.
 struct DriverInput {
   bool hands_off = false;        // H: the driver's torque is 0 whatever else says
-  bool use_script = true;        // the scenario's driver.torque_nm table
+  // The scenario's driver.torque_nm and driver.indicator tables. Off by
+  // default: in the window the user drives (lksim-gui --scripted turns
+  // them on; the view and the driver panel then say so).
+  bool use_script = false;
   int key_direction = 0;         // +1 while <- is held (steer left), -1 while -> is held, else 0
   double key_level_nm = 3.0;     // the level a held arrow ramps to
   double key_ramp_s = 0.3;       // ...in this time
@@ -52,8 +55,22 @@ class Session {
   bool AtDuration() const { return at_duration_; }
   // Goes back up to `seconds` (the buffer holds the last 10 s).
   void Rewind(double seconds);
+  // The history timeline: pauses and shows the run as it was at time_s
+  // (the buffered state at or before it). The later states are kept, so
+  // scrubbing forward returns to them; stepping on from a scrubbed moment
+  // drops them (the run takes a new course from there).
+  void Scrub(double time_s);
+  bool Scrubbing() const { return !scrub_history_.empty(); }
+  double TimelineStart() const { return rewind_.front().time_s; }  // the oldest state held
+  double TimelineEnd() const {                                      // the newest reached
+    return Scrubbing() ? scrub_history_.back().time_s : history_.back().time_s;
+  }
 
   double DriverTorque() const;  // the Th that the next step uses
+  // The scenario's scripted torque at the next step (whether or not it is
+  // used), and whether the scenario scripts any torque at all.
+  double ScriptTorque() const;
+  bool HasScript() const;
   int Indicator() const;        // the turn indicator the next step uses: the keys', else the scenario's
   const Telemetry& Now() const { return history_.back(); }
   const std::vector<Telemetry>& History() const { return history_; }
@@ -77,6 +94,7 @@ class Session {
  private:
   void StepPhysics();
   void Record();
+  void EndScrub();  // keeps the present moment, drops the states after it
   Scenario sc_;
   bool at_duration_ = false;    // halted at duration_s...
   bool past_duration_ = false;  // ...and then run on past it
@@ -85,6 +103,7 @@ class Session {
   double debt_s_ = 0;
   std::vector<Telemetry> history_;   // output samples, the last 60 s
   std::deque<State> rewind_;         // a state every 0.1 s, the last 10 s
+  std::vector<Telemetry> scrub_history_;  // while scrubbing: the history as it was before
   std::unique_ptr<std::ofstream> log_;
 };
 

@@ -25,7 +25,7 @@ void TyreExplorerBody(Session& s) {
   PlotSpec mz{"Mz - alpha", "alpha [deg]", "N m", -15, 15, 0, 0, {}, {}, {}};
   for (int i = 0; i < 4; ++i) {
     const Tyre& tp = i < 2 ? *v.tyre_front : *v.tyre_rear;
-    PlotSeries a{{}, {}, colors[i], names[i]}, b = a, c = a;
+    PlotSeries a{{}, {}, colors[i], names[i], {}, 2.0f}, b = a, c = a;
     TyreInput in;
     in.fz_n = t.forces.wheel[i].fz_n;
     in.vx_mps = std::max(1.0, t.vehicle.vx_mps);

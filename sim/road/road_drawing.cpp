@@ -119,15 +119,29 @@ void DrawRoad(const NetworkRoad& road, double s0, double s1, double step, bool e
   }
 }
 
-std::vector<std::pair<double, double>> RoadPosts(const NetworkRoad& road, double s0, double s1, double spacing,
-                                                 double beyond, bool extend) {
+double DelineatorSpacing(double curvature_1pm) {
+  // 50 m on a straight; in a curve about a tenth of the radius (the German
+  // rule's examples: 10 m at 100 m, 3 m at 20 m), on a grid of 50 / 2^k so
+  // that every post stands at a fixed road s whatever the view.
+  const double wanted = std::fabs(curvature_1pm) > 1e-6 ? std::max(0.1 / std::fabs(curvature_1pm), 3.125) : 50.0;
+  double spacing = 50.0;
+  while (spacing > wanted && spacing > 3.125) spacing /= 2;
+  return spacing;
+}
+
+std::vector<std::pair<double, double>> RoadPosts(const NetworkRoad& road, double s0, double s1, double beyond,
+                                                 bool extend) {
   std::vector<std::pair<double, double>> out;
   if (!extend) s0 = std::max(s0, 0.0), s1 = std::min(s1, road.length_m);
-  if (road.sections.empty() || !(spacing > 0)) return out;
-  for (double s = std::ceil(s0 / spacing) * spacing; s <= s1; s += spacing) {
+  if (road.sections.empty()) return out;
+  constexpr double kFinest = 3.125;
+  for (double k = std::ceil(s0 / kFinest); k * kFinest <= s1; k += 1) {
+    const double s = k * kFinest;
+    const RoadPose p = road.ReferencePose(s);
+    const double spacing = DelineatorSpacing(s < 0 || s > road.length_m ? 0.0 : p.curvature_1pm);
+    if (std::fmod(k, spacing / kFinest) != 0) continue;
     const double c = std::clamp(s, 0.0, road.length_m);
     const LaneSection& ls = road.sections[road.SectionIndexAt(c)];
-    const RoadPose p = road.ReferencePose(s);
     const double left = Border(road, s, static_cast<int>(ls.left.size())) + beyond;
     const double right = Border(road, s, -static_cast<int>(ls.right.size())) - beyond;
     for (double t : {left, right}) {
@@ -137,6 +151,16 @@ std::vector<std::pair<double, double>> RoadPosts(const NetworkRoad& road, double
     }
   }
   return out;
+}
+
+RoadsideOffsets RoadsideAt(const NetworkRoad& road, double s) {
+  RoadsideOffsets r;
+  r.pose = road.ReferencePose(s);
+  if (road.sections.empty()) return r;
+  const LaneSection& ls = road.sections[road.SectionIndexAt(std::clamp(s, 0.0, road.length_m))];
+  r.left_m = Border(road, s, static_cast<int>(ls.left.size()));
+  r.right_m = Border(road, s, -static_cast<int>(ls.right.size()));
+  return r;
 }
 
 std::vector<std::pair<double, double>> RoadRangesNear(const NetworkRoad& road, double x, double y, double radius) {

@@ -34,10 +34,23 @@ struct RoadDrawing {
 // unless `extend` lets it run on as tangents), sampled every `step_m`.
 void DrawRoad(const NetworkRoad& road, double s0_m, double s1_m, double step_m, bool extend, RoadDrawing* out);
 
-// Roadside posts every `spacing_m` of road s (at multiples of it), both sides,
-// `beyond_m` outside the outermost lane: their ground positions (x, y).
-std::vector<std::pair<double, double>> RoadPosts(const NetworkRoad& road, double s0_m, double s1_m, double spacing_m,
-                                                 double beyond_m, bool extend);
+// The spacing of delineator posts at a reference-line curvature [1/m]: 50 m
+// on a straight, about a tenth of the radius in a curve, on the grid
+// 50 / 2^k m down to 3.125 m.
+double DelineatorSpacing(double curvature_1pm);
+
+// Roadside posts at DelineatorSpacing of road s (at multiples of it), both
+// sides, `beyond_m` outside the outermost lane: their ground positions (x, y).
+std::vector<std::pair<double, double>> RoadPosts(const NetworkRoad& road, double s0_m, double s1_m, double beyond_m,
+                                                 bool extend);
+
+// The reference pose at road s and the lateral positions [m, + left] of the
+// outer borders of the outermost lanes on each side.
+struct RoadsideOffsets {
+  RoadPose pose;
+  double left_m = 0, right_m = 0;
+};
+RoadsideOffsets RoadsideAt(const NetworkRoad& road, double s_m);
 
 // The stretches [s0, s1] of `road` whose reference line passes within
 // `radius_m` of (x, y), found on a 10 m grid and padded by one cell.
