@@ -17,11 +17,13 @@ namespace lksim {
 namespace {
 
 const char* kHelp = R"(usage: lksim bench [SCENARIO]... [--repeat N] [--set PATH=VALUE]...
-       lksim bench --render [SCENARIO]
+       lksim bench --render [SCENARIO] [--no-export] [--frames-timed N]
 
 --render: offscreen frames per second at 1280x720 with the HUD, for the
 render alone (scene, HUD, readback; median of 150 frames) and for the whole
-30 fps video export of the scenario (default paper_case1_straight).
+30 fps video export of the scenario (default paper_case1_straight);
+render_only_cpu_ms_per_frame is the process's CPU time a frame, all threads.
+--no-export: the render-only figures alone; --frames-timed N (default 150).
 
 For each scenario (default: every shipped one) prints JSON with
   plant_real_time_factor

@@ -71,14 +71,18 @@ void DropCollinear(std::vector<ImVec2>* pts, float tolerance_px) {
 }
 
 std::vector<float> AxisTicks(float lo, float hi, int max_ticks, float min_gap) {
-  std::vector<float> ticks;
+  std::vector<float> ticks, finer;
   if (!(hi > lo)) return ticks;
   for (float step : NiceSteps(hi - lo)) {
     if (step < min_gap) continue;
     ticks.clear();
     for (float v = std::ceil(lo / step) * step; v <= hi + 1e-6f * (hi - lo); v += step)
       ticks.push_back(std::fabs(v) < step * 1e-3f ? 0.0f : v);
+    // The coarsest step that still gives 3 wins over one that gives fewer
+    // (+-4.8 with at most 3: -4 -2 0 2 4, not a lone 0).
+    if (ticks.size() < 3 && finer.size() >= 3) return finer;
     if (static_cast<int>(ticks.size()) <= std::max(max_ticks, 3)) return ticks;
+    finer = ticks;
   }
   return ticks;
 }

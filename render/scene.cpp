@@ -294,7 +294,7 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
           const double t = side > 0 ? edge.left_m + out_m : edge.right_m - out_m;
           const float x = static_cast<float>(edge.pose.x_m - t * std::sin(edge.pose.heading_rad));
           const float y = static_cast<float>(edge.pose.y_m + t * std::cos(edge.pose.heading_rad));
-          if (std::hypot(x - v.x_m, y - v.y_m) > 130) continue;  // beyond, a tree is a few pixels
+          if (std::hypot(x - v.x_m, y - v.y_m) > 110) continue;  // beyond, a tree is a few pixels
           if (pick < 0.42f)
             AddTree(sc.ground, x, y, 5.5f + 5 * Hash01(slot, side * 11 + 3), Hash01(slot, side * 13 + 4));
           else

@@ -388,6 +388,7 @@ TEST(PlotTicks, ThreeToFiveOnYAndXLabelsThatDoNotRunTogether) {
   // labelled only "0"); nice steps.
   for (const auto& [lo, hi] : {std::pair<float, float>{-4.2f, 4.2f}, {-0.6f, 2.4f}, {-1.3f, 1.3f}, {0.0f, 10.5f},
                                {-35.0f, 25.0f}, {-0.02f, 0.02f}}) {
+    EXPECT_GE(AxisTicks(lo, hi, 3).size(), 3u) << lo << " " << hi;  // at most 3 asked: still 3 (a lone 0 once)
     const std::vector<float> t = AxisTicks(lo, hi, 5);
     EXPECT_GE(t.size(), 3u) << lo << " " << hi;
     EXPECT_LE(t.size(), 5u) << lo << " " << hi;

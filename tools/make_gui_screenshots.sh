@@ -21,11 +21,12 @@ shoot() {  # name, size, scenario, flags, keys before the shot (xdotool words), 
   mv "$work/$name"/lksim_screenshot_*.png "$src/docs/images/$name.png"
   echo "docs/images/$name.png"
 }
-shoot gui_chase 1280x800 paper_case2_curve "" ":"
+shoot gui_chase 1280x800 paper_case2_curve --scripted ":" 5   # the scripted push, then lane keeping
 shoot gui_top 1280x800 paper_case2_curve "" "xdotool key 2"
 shoot gui_orbit_panels 1280x800 paper_case2_curve --open-panels \
   "xdotool key 3; xdotool mousemove 640 400 mousedown 3 mousemove 700 390 sleep 0.2 mousemove 820 380 mouseup 3"
 shoot gui_small_1024x640 1024x640 paper_case1_straight --open-panels ":"
 shoot gui_large_1920x1080 1920x1080 road_test_track --open-panels ":"
-shoot gui_r79_chime 1280x800 r79_s_bends "" "sleep 21"   # the second intervention: R79 acoustic cue
-shoot gui_elk_targets 1280x800 elk_two_targets "" ":" 2.6   # emergency lane keeping with an oncoming car and a motorcycle
+shoot gui_r79_chime 1280x800 r79_s_bends --scripted "sleep 21"   # the second intervention: R79 acoustic cue
+shoot gui_elk_targets 1280x800 elk_two_targets --scripted ":" 2.6   # emergency lane keeping with an oncoming car and a motorcycle
+shoot gui_front 1600x900 paper_case2_curve "--scripted --open-panels" ":" 5.5   # the README's frame

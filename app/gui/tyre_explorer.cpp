@@ -54,13 +54,16 @@ void TyreExplorerBody(Session& s) {
   // Three plots, each 0.45 as tall as the column is wide (all three fit at 1920x1080).
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float width = ImGui::GetContentRegionAvail().x;
-  const float h = std::clamp(0.45f * width, 130.0f, 180.0f);
+  const float scale = ImGui::GetIO().FontGlobalScale;  // the panels' (PanelScale)
+  const float h = std::clamp(0.45f * width, 130.0f * scale, 180.0f * scale);
   const ImVec2 avail(width, 3 * h + 8);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const PlotSpec* specs[3] = {&fy, &fx, &mz};
+  PlotLayout layouts[3];
   for (int k = 0; k < 3; ++k) {
     const ImVec2 a(origin.x, origin.y + k * (h + 4)), b(origin.x + avail.x, a.y + h);
     DrawPlot(dl, a, b, *specs[k]);
+    layouts[k] = LayOutPlot(a, b, *specs[k]);
   }
   // Operating points: a dot per wheel on the curves (Fy and Mz at alpha, Fx at kappa).
   for (int i = 0; i < 4; ++i) {
@@ -71,9 +74,7 @@ void TyreExplorerBody(Session& s) {
                               {static_cast<float>(w.alpha_rad / kDeg) * mirror, static_cast<float>(w.mz_nm) * mirror}};
     for (int k = 0; k < 3; ++k) {
       const PlotSpec& sp = *specs[k];
-      const float fh = ImGui::GetFontSize();
-      const ImVec2 p0(origin.x + 5.2f * fh, origin.y + k * (h + 4) + 1.4f * fh);
-      const ImVec2 p1(origin.x + avail.x - 0.6f * fh, origin.y + k * (h + 4) + h - 1.6f * fh);
+      const ImVec2 p0(layouts[k].data.x0, layouts[k].data.y0), p1(layouts[k].data.x1, layouts[k].data.y1);
       const float x = p0.x + (vals[k][0] - sp.x_min) / (sp.x_max - sp.x_min) * (p1.x - p0.x);
       const float y = p1.y - (vals[k][1] - sp.y_min) / (sp.y_max - sp.y_min) * (p1.y - p0.y);
       dl->AddCircleFilled(ImVec2(x, y), 5, colors[i]);
