@@ -53,8 +53,9 @@ F1 key help, Esc or Ctrl+Q quit.
   --screenshot-dir   where F12 writes PNGs (default out/)
   --open-panels      start with the Tuning section and the tyre explorer open
   --hide-panels      start with both columns hidden (the view fills the window)
-  --msaa N           anti-aliasing samples per pixel of the 3D view: 0 (off),
-                     2, 4 or 8 (default: the same as lksim render)
+  --msaa N           anti-aliasing samples per pixel of the live 3D view: 0
+                     (off), 2, 4 or 8 (default: the same as lksim render);
+                     screenshots and recordings get at least 4
   --layout-json FILE at exit, write the last frame's panel rectangles (window
                      pixels) as JSON: what the layout test checks
   --bench-frames N   draw N frames as fast as possible (all panels open), print
@@ -372,6 +373,11 @@ int Run(const std::vector<std::string>& args) {
       // While recording, frames keep the video's size (a column shown or
       // hidden meanwhile): the view shows them scaled to fit.
       const int rw = app.video ? app.video_w : vw, rh = app.video ? app.video_h : fh;
+      // What is kept gets 4x anti-aliasing: a screenshot's frame and every
+      // recorded one (paced by simulated time, they can afford it); the
+      // live view keeps --msaa for its frame rate.
+      const int samples = app.ui.want_screenshot || app.video ? std::max(4, static_cast<int>(msaa)) : static_cast<int>(msaa);
+      renderer.SetMsaaSamples(samples);
       FrameInput fi;
       fi.params = &app.session->params();
       fi.history = &app.session->History();
