@@ -89,7 +89,9 @@ TEST(HudCharts, TargetInEffectOnlyWhileLaneKeeping) {
     const Telemetry& t = h[h.size() - target.y.size() + i];
     EXPECT_EQ(static_cast<bool>(target.active[i]), t.mode == Mode::kLaneKeep);
     on += target.active[i];
-    if (target.active[i]) EXPECT_TRUE(target.y[i] >= angle.y_min && target.y[i] <= angle.y_max);
+    if (target.active[i]) {
+      EXPECT_TRUE(target.y[i] >= angle.y_min && target.y[i] <= angle.y_max);
+    }
     actual_lo = std::min(actual_lo, angle.series[0].y[i]), actual_hi = std::max(actual_hi, angle.series[0].y[i]);
   }
   EXPECT_GT(on, 0u);
