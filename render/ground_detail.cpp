@@ -121,7 +121,8 @@ void AddGrassField(std::vector<ColoredVertex>& out, const GrassPatch& g, float z
       const float x = static_cast<float>(i0 + i) * g.cell_m, y = static_cast<float>(j0 + j) * g.cell_m;
       const float dx = x - g.x_m, dy = y - g.y_m;
       const float a = c * dx + s * dy, b = -s * dx + c * dy;  // in the patch's frame
-      const float edge = std::min({a + g.behind_m, g.ahead_m - a, g.side_m - std::fabs(b)});
+      const float side = g.spread > 0 ? std::min(g.side_m, g.side_at_behind_m + g.spread * (a + g.behind_m)) : g.side_m;
+      const float edge = std::min({a + g.behind_m, g.ahead_m - a, side - std::fabs(b)});
       const size_t k = static_cast<size_t>(j) * static_cast<size_t>(nx) + static_cast<size_t>(i);
       inside[k] = edge > -g.cell_m;
       const float w = std::clamp(edge / fade_m, 0.0f, 1.0f);

@@ -27,13 +27,16 @@ float AsphaltNoise(float x_m, float y_m);
 void AddMottledQuad(std::vector<ColoredVertex>& out, const GroundQuad& q, float z, const float rgb[3],
                     float amplitude, float piece_m);
 
-// Mottled grass on a world-fixed grid of `cell_m` squares over the
-// rectangle [behind, ahead] x [-side, side] in the frame at (x, y, heading);
-// the mottling fades to plain `rgb` toward the rectangle's edges, so it
-// meets the plain grass beyond it without a seam.
+// Mottled grass on a world-fixed grid of `cell_m` squares over the region
+// [-behind, ahead] x [-side(a), side(a)] in the frame at (x, y, heading),
+// side(a) = min(side, side_at_behind + spread * (a + behind)): a rectangle,
+// or a trapezoid that follows a camera's view out (the chase camera's: the
+// cells it cannot see are not drawn). The mottling fades to plain `rgb`
+// toward the region's edges, so it meets the plain grass without a seam.
 struct GrassPatch {
   float x_m = 0, y_m = 0, heading_rad = 0;
   float behind_m = 12, ahead_m = 60, side_m = 30, cell_m = 3;
+  float side_at_behind_m = 30, spread = 0;  // spread 0: a rectangle
 };
 void AddGrassField(std::vector<ColoredVertex>& out, const GrassPatch& patch, float z, const float rgb[3]);
 

@@ -160,7 +160,21 @@ PlotLayout LayOutPlot(ImVec2 min, ImVec2 max, const PlotSpec& s, float fs) {
   if (L.data.x1 <= L.data.x0 || L.data.y1 <= L.data.y0) return L;
   auto X = [&](float x) { return L.data.x0 + (x - s.x_min) / (s.x_max - s.x_min) * (L.data.x1 - L.data.x0); };
   auto Y = [&](float y) { return L.data.y1 - (y - s.y_min) / (s.y_max - s.y_min) * (L.data.y1 - L.data.y0); };
-  for (float y : L.y_ticks) {
+  // Every tick gets its gridline; where labels would meet (a short chart
+  // with five ticks), every k-th one its label, in the phase that labels
+  // the most ticks (0 among them on a tie).
+  const size_t n = L.y_ticks.size();
+  const float spacing = n > 1 ? std::fabs(Y(L.y_ticks[1]) - Y(L.y_ticks[0])) : 1e9f;
+  const size_t k = spacing >= 1.1f * fh ? 1 : static_cast<size_t>(std::ceil(1.1f * fh / std::max(spacing, 1e-3f)));
+  size_t phase = 0, best = 0;
+  for (size_t ph = 0; ph < k && ph < n; ++ph) {
+    const size_t count = (n - ph + k - 1) / k;
+    bool zero = false;
+    for (size_t i = ph; i < n; i += k) zero = zero || L.y_ticks[i] == 0.0f;
+    if (count > best || (count == best && zero)) best = count, phase = ph;
+  }
+  for (size_t i = phase; i < n; i += k) {
+    const float y = L.y_ticks[i];
     std::snprintf(buf, sizeof buf, "%g", y);
     const float w = width(buf);
     L.y_labelled.push_back(y);

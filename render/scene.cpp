@@ -218,7 +218,12 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
     GrassPatch field;
     field.x_m = static_cast<float>(v.x_m), field.y_m = static_cast<float>(v.y_m);
     if (cam.kind == CameraKind::kChase) {
+      // The chase camera (9 m behind the car, 3.6 m up, 10 deg down) first
+      // sees the ground 5 m ahead of it and about 0.9 m aside per metre out
+      // at 16:9: the field follows that wedge, with room for the fade (the
+      // fade's 12 m at the back fall behind what the camera sees).
       field.heading_rad = static_cast<float>(v.yaw_rad);
+      field.side_at_behind_m = 10, field.spread = 1.1f;
     } else if (cam.kind == CameraKind::kOrbit) {
       field.behind_m = field.ahead_m = field.side_m = 60, field.cell_m = 2.5f;
     } else {

@@ -45,7 +45,7 @@ TEST(HudCharts, EveryAxisLabelledThriceAndNoLegendOnTheData) {
   RunScenario(sc, [&](const Telemetry& t) {
     if (t.time_s <= 6.0 + 1e-9) h.push_back(t);  // assist, lane keeping and standby in the window
   });
-  std::vector<std::pair<int, int>> frames = {{1280, 720}};
+  std::vector<std::pair<int, int>> frames = {{1280, 720}, {640, 360}};  // lksim render's default and the goldens' size
   for (const auto& [w, ht] : {std::pair{1024, 640}, std::pair{1280, 800}, std::pair{1920, 1080}}) {
     frames.emplace_back(w, ht);
     const DockLayout d = ComputeDockLayout(static_cast<float>(w), static_cast<float>(ht), true, true);
@@ -68,6 +68,8 @@ TEST(HudCharts, EveryAxisLabelledThriceAndNoLegendOnTheData) {
       EXPECT_FALSE(Overlap(L.x_label, L.data)) << where;
       EXPECT_FALSE(Overlap(L.title, L.data)) << where;
       for (const PlotBox& b : L.x_labels) EXPECT_FALSE(Overlap(b, L.x_label)) << where;
+      for (size_t k = 1; k < L.y_labels.size(); ++k) EXPECT_FALSE(Overlap(L.y_labels[k - 1], L.y_labels[k])) << where;
+      for (size_t k = 1; k < L.x_labels.size(); ++k) EXPECT_FALSE(Overlap(L.x_labels[k - 1], L.x_labels[k])) << where;
       for (const PlotBox& b : L.legend) EXPECT_TRUE(b.x0 >= boxes[i].x0 && b.x1 <= boxes[i].x1) << where;
     }
   }
