@@ -1,13 +1,20 @@
 #include "video_writer.h"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <csignal>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
+
+extern char** environ;
 
 namespace lksim {
 
@@ -27,20 +34,55 @@ VideoWriter::VideoWriter(std::string path, int w, int h, double fps) : path_(std
   const std::filesystem::path target(path_);
   if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
   tmp_ = path_ + ".tmp-" + std::to_string(getpid()) + ".mp4";
-  std::ostringstream cmd;
-  cmd << "ffmpeg -nostdin -y -loglevel error -f rawvideo -pix_fmt rgba -s " << w << "x" << h << " -r " << fps
-      << " -i - -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart '" << tmp_ << "'";
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%g", fps);
+  const std::string size = std::to_string(w) + "x" + std::to_string(h);
+  const std::vector<std::string> args = {"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo",
+                                         "-pix_fmt", "rgba", "-s", size, "-r", rate, "-i", "-", "-c:v", "libx264",
+                                         "-preset", "veryfast", "-pix_fmt", "yuv420p", "-movflags", "+faststart", tmp_};
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg must give an error, not kill us
-  pipe_ = popen(cmd.str().c_str(), "w");
-  if (!pipe_) throw std::runtime_error("cannot start ffmpeg");
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("cannot make a pipe for ffmpeg");
+  // The child reads the pipe as its stdin; neither end leaks into it otherwise (O_CLOEXEC).
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+  const int rc = posix_spawnp(&child_, "ffmpeg", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(fds[0]);
+  if (rc != 0) {
+    close(fds[1]);
+    child_ = -1;
+    throw std::runtime_error(std::string("cannot start ffmpeg: ") + std::strerror(rc));
+  }
+  pipe_ = fdopen(fds[1], "w");
+  if (!pipe_) {
+    close(fds[1]);
+    ClosePipeAndWait();
+    throw std::runtime_error("cannot open the pipe to ffmpeg");
+  }
   writer_ = std::thread([this] { Feed(); });
 }
 
 VideoWriter::~VideoWriter() {
   StopFeeding();
   if (done_) return;
-  if (pipe_) pclose(pipe_);
+  ClosePipeAndWait();
   std::filesystem::remove(tmp_);
+}
+
+int VideoWriter::ClosePipeAndWait() {
+  if (pipe_) fclose(pipe_);  // ffmpeg sees the end of its input
+  pipe_ = nullptr;
+  int status = -1;
+  if (child_ > 0)
+    while (waitpid(child_, &status, 0) < 0 && errno == EINTR) {
+    }
+  child_ = -1;
+  return status;
 }
 
 void VideoWriter::Feed() {
@@ -84,14 +126,12 @@ void VideoWriter::Write(Image f) {
 void VideoWriter::Finish() {
   StopFeeding();
   if (failed_) {
-    pclose(pipe_);
-    pipe_ = nullptr;
+    ClosePipeAndWait();
     done_ = true;
     std::filesystem::remove(tmp_);
     throw std::runtime_error(path_ + ": ffmpeg stopped accepting frames");
   }
-  const int status = pclose(pipe_);
-  pipe_ = nullptr;
+  const int status = ClosePipeAndWait();
   done_ = true;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::filesystem::remove(tmp_);

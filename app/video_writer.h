@@ -1,8 +1,12 @@
 #pragma once
 // MP4 export: raw RGBA frames piped to ffmpeg (H.264, yuv420p), written to a
 // temporary name and renamed by Finish(); removed if Finish() never runs.
+// ffmpeg is started with an argument vector (posix_spawnp), no shell: any
+// character in the path is the path's.
 // A writer thread feeds the pipe, so that the caller renders the next frame
 // while ffmpeg takes this one (at most two frames wait).
+#include <sys/types.h>
+
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -27,7 +31,9 @@ class VideoWriter {
   void StopFeeding();   // joins it
   std::string path_, tmp_;
   int width_, height_;
+  int ClosePipeAndWait();  // the child's wait status
   FILE* pipe_ = nullptr;
+  pid_t child_ = -1;
   bool done_ = false;
   std::mutex mu_;
   std::condition_variable cv_;

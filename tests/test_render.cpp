@@ -412,6 +412,21 @@ TEST(Video, FfprobeCountsEveryFrame) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << "no temporary left";
 }
 
+// ffmpeg gets its arguments as a vector, not through a shell: a path with a
+// quote, spaces and a $ in it is written where it says (it broke the old
+// single-quoted command line).
+TEST(Video, AnyCharacterInThePath) {
+  const std::string dir = test::TempDir() + "/it's a $HOME dir";
+  fs::create_directories(dir);
+  std::string out;
+  std::string quoted = dir + "/v.mp4";  // for the test's own shell: double quotes, the $ escaped
+  quoted.replace(quoted.find('$'), 1, "\\$");
+  ASSERT_EQ(RunCommand(Lksim() + " render paper_case1_straight --set duration_s=0.5 --video \"" + quoted +
+                           "\" --fps 10 --size 160x90", &out), 0) << out;
+  EXPECT_TRUE(fs::exists(dir + "/v.mp4"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << "no temporary left";
+}
+
 TEST(Video, FramesDirectoryAndMissingFfmpeg) {
   const std::string dir = test::TempDir();
   std::string out;
