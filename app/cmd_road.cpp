@@ -91,7 +91,7 @@ int CmdRoad(const Args& args) {
   int w = 1200, h = 900;
   a.Size("--size", 1200, 900, 320, 240, &w, &h);
   const std::shared_ptr<const RoadNetwork> net = LoadOpenDrive(a.positionals()[0]);
-  if (const std::string w = IgnoredWarning(*net); !w.empty()) std::cerr << "lksim: warning: " << w << "\n";
+  if (const std::string warning = IgnoredWarning(*net); !warning.empty()) std::cerr << "lksim: warning: " << warning << "\n";
   if (a.Has("--json")) std::cout << NetworkJson(*net).dump(2) << "\n";
   if (const auto png = a.Value("--png")) {
     Gfx().road_map_png(*net, w, h, net->file, *png);

@@ -24,6 +24,9 @@ const GfxApi* Load() {
   const std::filesystem::path here = OwnFolder();
   tried.push_back((here / "lksim_gfx.so").string());
   tried.push_back((here / ".." / "lib" / "lksim" / "lksim_gfx.so").string());
+#ifdef LKSIM_GFX_INSTALL_DIR
+  tried.push_back(std::string(LKSIM_GFX_INSTALL_DIR) + "/lksim_gfx.so");  // installed (the Python module's way to it)
+#endif
   std::string why;
   for (const std::string& path : tried) {
     if (!std::filesystem::exists(path)) continue;

@@ -35,28 +35,31 @@ target_compile_definitions(lksim_tests PRIVATE
 add_dependencies(lksim_tests lksim lksim_gfx)
 gtest_discover_tests(lksim_tests DISCOVERY_TIMEOUT 60)
 
-# The window app under Xvfb with real X input events (tests/gui_smoke.sh).
-add_test(NAME GuiSmoke.RealWindowUnderXvfb
-         COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_smoke.sh $<TARGET_FILE:lksim-gui> $<TARGET_FILE:lksim>)
-set_tests_properties(GuiSmoke.RealWindowUnderXvfb PROPERTIES TIMEOUT 120)
+# The window app's own tests (with -DLKSIM_GUI=OFF there is no window to test).
+if(TARGET lksim-gui)
+  # The window app under Xvfb with real X input events (tests/gui_smoke.sh).
+  add_test(NAME GuiSmoke.RealWindowUnderXvfb
+           COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_smoke.sh $<TARGET_FILE:lksim-gui> $<TARGET_FILE:lksim>)
+  set_tests_properties(GuiSmoke.RealWindowUnderXvfb PROPERTIES TIMEOUT 120)
 
-# The window's --record/--quit-at: an MP4 in simulated time, frames counted.
-add_test(NAME GuiRecord.FramesInSimulatedTime COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_record.sh $<TARGET_FILE:lksim-gui>)
-set_tests_properties(GuiRecord.FramesInSimulatedTime PROPERTIES TIMEOUT 180)
-# The docked layout of the real window at three sizes (tests/gui_layout.sh).
-add_test(NAME GuiLayout.ColumnsTileTheWindow COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_layout.sh $<TARGET_FILE:lksim-gui>)
-set_tests_properties(GuiLayout.ColumnsTileTheWindow PROPERTIES TIMEOUT 180)
-# Enter in a text field and Esc act at once (tests/gui_keys.sh).
-add_test(NAME GuiKeys.EnterAndEscActAtOnce COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_keys.sh $<TARGET_FILE:lksim-gui>)
-set_tests_properties(GuiKeys.EnterAndEscActAtOnce PROPERTIES TIMEOUT 120)
+  # The window's --record/--quit-at: an MP4 in simulated time, frames counted.
+  add_test(NAME GuiRecord.FramesInSimulatedTime COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_record.sh $<TARGET_FILE:lksim-gui>)
+  set_tests_properties(GuiRecord.FramesInSimulatedTime PROPERTIES TIMEOUT 180)
+  # The docked layout of the real window at three sizes (tests/gui_layout.sh).
+  add_test(NAME GuiLayout.ColumnsTileTheWindow COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_layout.sh $<TARGET_FILE:lksim-gui>)
+  set_tests_properties(GuiLayout.ColumnsTileTheWindow PROPERTIES TIMEOUT 180)
+  # Enter in a text field and Esc act at once (tests/gui_keys.sh).
+  add_test(NAME GuiKeys.EnterAndEscActAtOnce COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_keys.sh $<TARGET_FILE:lksim-gui>)
+  set_tests_properties(GuiKeys.EnterAndEscActAtOnce PROPERTIES TIMEOUT 120)
 
-# Lane keeping in the window after a real key press: smooth and signalled (tests/gui_smooth.sh).
-add_test(NAME GuiSmooth.LaneKeepingAfterTheDriverLetsGo COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_smooth.sh $<TARGET_FILE:lksim-gui>)
-set_tests_properties(GuiSmooth.LaneKeepingAfterTheDriverLetsGo PROPERTIES TIMEOUT 120)
+  # Lane keeping in the window after a real key press: smooth and signalled (tests/gui_smooth.sh).
+  add_test(NAME GuiSmooth.LaneKeepingAfterTheDriverLetsGo COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_smooth.sh $<TARGET_FILE:lksim-gui>)
+  set_tests_properties(GuiSmooth.LaneKeepingAfterTheDriverLetsGo PROPERTIES TIMEOUT 120)
 
-# The turn indicator from the window's Q key suppresses lane keeping assist (tests/gui_indicator.sh).
-add_test(NAME GuiIndicator.QSuppressesLaneKeepingAssist COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_indicator.sh $<TARGET_FILE:lksim-gui>)
-set_tests_properties(GuiIndicator.QSuppressesLaneKeepingAssist PROPERTIES TIMEOUT 120)
+  # The turn indicator from the window's Q key suppresses lane keeping assist (tests/gui_indicator.sh).
+  add_test(NAME GuiIndicator.QSuppressesLaneKeepingAssist COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_indicator.sh $<TARGET_FILE:lksim-gui>)
+  set_tests_properties(GuiIndicator.QSuppressesLaneKeepingAssist PROPERTIES TIMEOUT 120)
+endif()
 
 # A 10-minute render counted frame by frame (label "long": skipped under sanitizers).
 add_test(NAME LongRender.TenMinutesOfVideo COMMAND ${CMAKE_SOURCE_DIR}/tests/long_render.sh $<TARGET_FILE:lksim>)

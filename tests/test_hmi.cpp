@@ -117,10 +117,14 @@ TEST(Hmi, SBendsSignalEveryInterventionAndSoundTheRepeats) {
     if (lk) {
       EXPECT_EQ(optical[i], 1) << "t=" << time[i];
       const bool want = expect_sound || time[i] - start > 10 + 0.011;
-      if (time[i] - start > 0.011 && time[i] - start < 9.99) EXPECT_EQ(acoustic[i] == 1, want) << "t=" << time[i];
+      if (time[i] - start > 0.011 && time[i] - start < 9.99) {
+        EXPECT_EQ(acoustic[i] == 1, want) << "t=" << time[i];
+      }
     }
     if (optical[i] == 1 && (i == 0 || optical[i - 1] == 0)) ++optical_onsets, optical_from = time[i];
-    if (optical[i] == 0 && i > 0 && optical[i - 1] == 1) EXPECT_GE(time[i] - optical_from, 1.0 - 1e-9);
+    if (optical[i] == 0 && i > 0 && optical[i - 1] == 1) {
+      EXPECT_GE(time[i] - optical_from, 1.0 - 1e-9);
+    }
     acoustic_onsets += acoustic[i] == 1 && (i == 0 || acoustic[i - 1] == 0);
   }
   EXPECT_EQ(interventions, 5);

@@ -355,7 +355,6 @@ MfParams ParseTir(const std::string& text, const std::string& file) {
   // the key whose default value makes the forces finite again is named,
   // trying the most extreme magnitudes first (several keys may each cure it).
   if (const std::string where = FirstNonFinitePoint(p); !where.empty()) {
-    static const MfParams defaults;
     std::vector<std::string> keys(seen.begin(), seen.end());
     auto extremity = [&](const std::string& k) {
       const double v = std::fabs(p.*(FieldTable().at(k)));

@@ -31,14 +31,14 @@ int NetworkRoad::SectionIndexAt(double s) const {
   return std::max(0, static_cast<int>(it - sections.begin()) - 1);
 }
 
-void NetworkRoad::BorderAt(int section, int id, double s, double* t, double* slope, double* second) const {
+void NetworkRoad::BorderAt(int section, int lane_id, double s, double* t, double* slope, double* second) const {
   double o, o1, o2;
   lane_offset.Eval(s, &o, &o1, &o2);
   *t = o, *slope = o1, *second = o2;
-  if (sections.empty() || id == 0) return;
+  if (sections.empty() || lane_id == 0) return;
   const LaneSection& ls = sections[section];
   double b, b1, b2;
-  ls.Border(id, s - ls.s_m, &b, &b1, &b2);
+  ls.Border(lane_id, s - ls.s_m, &b, &b1, &b2);
   *t += b, *slope += b1, *second += b2;
 }
 

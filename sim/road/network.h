@@ -37,7 +37,7 @@ struct NetworkRoad {
   int SectionIndexAt(double s_m) const;
   // Lateral position t of lane `id`'s outer border at s (id 0: the centre
   // lane), with its first two derivatives in s.
-  void BorderAt(int section, int id, double s_m, double* t, double* slope, double* second) const;
+  void BorderAt(int section, int lane_id, double s_m, double* t, double* slope, double* second) const;
 };
 
 // A junction's connection: from the incoming road into a connecting road

@@ -73,8 +73,8 @@ struct RoutePiece {
   // constant there (constant widths and lane offset), else NaN: projections
   // skip the cubics.
   std::vector<double> constant_centre_m;
-  double RoadS(double station_m) const { return reversed ? enter_s_m - (station_m - this->station_m)
-                                                         : enter_s_m + (station_m - this->station_m); }
+  double RoadS(double route_station_m) const { return reversed ? enter_s_m - (route_station_m - station_m)
+                                                               : enter_s_m + (route_station_m - station_m); }
 };
 
 // How a file's route chooses at junctions (scenario keys road.route and

@@ -17,10 +17,10 @@ namespace lksim {
 // Thrown when the state turns NaN or infinite; what() names time and variable.
 class NumericalError : public std::runtime_error {
  public:
-  NumericalError(double time_s, const std::string& variable)
-      : std::runtime_error("state became non-finite at t = " + std::to_string(time_s) +
-                           " s: " + variable),
-        time_s(time_s), variable(variable) {}
+  NumericalError(double at_time_s, const std::string& what_variable)
+      : std::runtime_error("state became non-finite at t = " + std::to_string(at_time_s) +
+                           " s: " + what_variable),
+        time_s(at_time_s), variable(what_variable) {}
   double time_s;
   std::string variable;
 };
