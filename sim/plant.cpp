@@ -8,23 +8,26 @@ namespace lksim {
 namespace {
 
 constexpr int kVehicleSize = VehicleState::kSize;
-constexpr int kPlantSize = kVehicleSize + 4;  // + theta_s, omega_s, theta_d, omega_d
+// The coupled plant's vector: the vehicle's (VehicleState::Index), then the
+// column's four states, named once here.
+enum PlantIndex : int { kThetaS = kVehicleSize, kOmegaS, kThetaD, kOmegaD, kPlantSize };
+constexpr int kColumnSize = kPlantSize - kVehicleSize;
 using PlantVec = Eigen::Matrix<double, kPlantSize, 1>;
 
 PlantVec PackPlant(const State& s) {
   PlantVec y;
   y.head<kVehicleSize>() = s.vehicle.Pack();
-  y.tail<4>() << s.eps.steering_wheel_angle_rad, s.eps.steering_wheel_rate_radps,
-      s.eps.lower_column_angle_rad, s.eps.lower_column_rate_radps;
+  y[kThetaS] = s.eps.steering_wheel_angle_rad, y[kOmegaS] = s.eps.steering_wheel_rate_radps;
+  y[kThetaD] = s.eps.lower_column_angle_rad, y[kOmegaD] = s.eps.lower_column_rate_radps;
   return y;
 }
 
 void UnpackPlant(const PlantVec& y, State& s) {
   s.vehicle.Unpack(y.head<kVehicleSize>());
-  s.eps.steering_wheel_angle_rad = y[kVehicleSize];
-  s.eps.steering_wheel_rate_radps = y[kVehicleSize + 1];
-  s.eps.lower_column_angle_rad = y[kVehicleSize + 2];
-  s.eps.lower_column_rate_radps = y[kVehicleSize + 3];
+  s.eps.steering_wheel_angle_rad = y[kThetaS];
+  s.eps.steering_wheel_rate_radps = y[kOmegaS];
+  s.eps.lower_column_angle_rad = y[kThetaD];
+  s.eps.lower_column_rate_radps = y[kOmegaD];
 }
 
 PlantVec CoupledDerivative(const Params& p, const State& s, double driver_torque,
@@ -36,7 +39,7 @@ PlantVec CoupledDerivative(const Params& p, const State& s, double driver_torque
   d.head<kVehicleSize>() = VehicleDerivative(p.vehicle, s.vehicle, VehicleInputsFor(p, s, delta), &f, jac);
   const EpsMechDerivative e =
       EpsDerivative(p.eps, s.eps, driver_torque, RoadTorque(p, f), p.vehicle.steering_lock_rad);
-  d.tail<4>() << e.d_theta_s, e.d_omega_s, e.d_theta_d, e.d_omega_d;
+  d[kThetaS] = e.d_theta_s, d[kOmegaS] = e.d_omega_s, d[kThetaD] = e.d_theta_d, d[kOmegaD] = e.d_omega_d;
   return d;
 }
 
@@ -81,7 +84,7 @@ void IntegrateCoupled(const Params& p, State& s, double driver_torque) {
                                   VehicleState::Vec head = v.head<kVehicleSize>();
                                   SolveVehicleStiff(jac, gh, head);
                                   v.head<kVehicleSize>() = head;
-                                  v.tail<4>() = column_w_inverse * v.tail<4>();
+                                  v.tail<kColumnSize>() = column_w_inverse * v.tail<kColumnSize>();
                                   return v;
                                 }),
                 s);

@@ -138,15 +138,9 @@ Telemetry Observe(const Params& p, const State& s, const Inputs& in) {
 }
 
 std::string FirstNonFinite(const State& s) {
-  static const char* const kNames[VehicleState::kSize] = {
-      "vx_mps", "vy_mps", "yaw_rate_radps", "wheel_speed_fl_radps", "wheel_speed_fr_radps",
-      "wheel_speed_rl_radps", "wheel_speed_rr_radps", "x_m", "y_m", "yaw_rad",
-      "kappa_fl", "kappa_fr", "kappa_rl", "kappa_rr",
-      "tan_alpha_fl", "tan_alpha_fr", "tan_alpha_rl", "tan_alpha_rr",
-      "load_transfer_ax_mps2", "load_transfer_ay_mps2"};
   const VehicleState::Vec v = s.vehicle.Pack();
   for (int i = 0; i < VehicleState::kSize; ++i)
-    if (!std::isfinite(v[i])) return kNames[i];
+    if (!std::isfinite(v[i])) return VehicleState::Name(i);
   const std::pair<const char*, double> others[] = {
       {"steering_wheel_angle_rad", s.eps.steering_wheel_angle_rad},
       {"steering_wheel_rate_radps", s.eps.steering_wheel_rate_radps},

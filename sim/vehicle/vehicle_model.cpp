@@ -44,27 +44,31 @@ void WheelCentreVelocity(const VehicleParams& p, const VehicleState& s, double d
 
 VehicleState::Vec VehicleState::Pack() const {
   Vec v;
-  v << vx_mps, vy_mps, yaw_rate_radps, wheel_speed_radps[0], wheel_speed_radps[1],
-      wheel_speed_radps[2], wheel_speed_radps[3], x_m, y_m, yaw_rad, kappa_t[0], kappa_t[1],
-      kappa_t[2], kappa_t[3], tan_alpha_t[0], tan_alpha_t[1], tan_alpha_t[2], tan_alpha_t[3],
-      ax_lt_mps2, ay_lt_mps2;
+  v[kVx] = vx_mps, v[kVy] = vy_mps, v[kYawRate] = yaw_rate_radps;
+  v[kX] = x_m, v[kY] = y_m, v[kYaw] = yaw_rad;
+  for (int i = 0; i < 4; ++i)
+    v[kWheelSpeed + i] = wheel_speed_radps[i], v[kKappa + i] = kappa_t[i], v[kTanAlpha + i] = tan_alpha_t[i];
+  v[kAxLt] = ax_lt_mps2, v[kAyLt] = ay_lt_mps2;
   return v;
 }
 
 void VehicleState::Unpack(const Vec& v) {
-  vx_mps = v[0];
-  vy_mps = v[1];
-  yaw_rate_radps = v[2];
-  for (int i = 0; i < 4; ++i) {
-    wheel_speed_radps[i] = v[3 + i];
-    kappa_t[i] = v[10 + i];
-    tan_alpha_t[i] = v[14 + i];
-  }
-  x_m = v[7];
-  y_m = v[8];
-  yaw_rad = v[9];
-  ax_lt_mps2 = v[18];
-  ay_lt_mps2 = v[19];
+  vx_mps = v[kVx], vy_mps = v[kVy], yaw_rate_radps = v[kYawRate];
+  x_m = v[kX], y_m = v[kY], yaw_rad = v[kYaw];
+  for (int i = 0; i < 4; ++i)
+    wheel_speed_radps[i] = v[kWheelSpeed + i], kappa_t[i] = v[kKappa + i], tan_alpha_t[i] = v[kTanAlpha + i];
+  ax_lt_mps2 = v[kAxLt], ay_lt_mps2 = v[kAyLt];
+}
+
+const char* VehicleState::Name(int index) {
+  static const char* const kNames[kSize] = {
+      "vx_mps", "vy_mps", "yaw_rate_radps", "wheel_speed_fl_radps", "wheel_speed_fr_radps",
+      "wheel_speed_rl_radps", "wheel_speed_rr_radps", "x_m", "y_m", "yaw_rad",
+      "kappa_fl", "kappa_fr", "kappa_rl", "kappa_rr",
+      "tan_alpha_fl", "tan_alpha_fr", "tan_alpha_rl", "tan_alpha_rr",
+      "load_transfer_ax_mps2", "load_transfer_ay_mps2"};
+  static_assert(kAyLt == 19, "kNames follows the Index order");
+  return index >= 0 && index < kSize ? kNames[index] : "?";
 }
 
 std::array<double, 4> StaticWheelLoads(const VehicleParams& p) {
@@ -141,8 +145,8 @@ VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& 
                                          : tp.Relaxation(fzi);
     const double vsx = vxw - re * omega;
     const double avx = std::fabs(vxw);
-    d[10 + i] = (-vsx - avx * s.kappa_t[i]) / relax.sigma_kappa_m;
-    d[14 + i] = (vyw - avx * s.tan_alpha_t[i]) / relax.sigma_alpha_m;
+    d[VehicleState::kKappa + i] = (-vsx - avx * s.kappa_t[i]) / relax.sigma_kappa_m;
+    d[VehicleState::kTanAlpha + i] = (vyw - avx * s.tan_alpha_t[i]) / relax.sigma_alpha_m;
     double k_low = 0;
     if (avx < tp.LowSpeed()) {
       k_low = 0.5 * kLowSpeedDampingNspm * (1 + std::cos(kPi * avx / tp.LowSpeed()));
@@ -155,7 +159,7 @@ VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& 
     const double brake_sign = u.brake_torque_nm[i] == 0 ? 0.0 : SmoothSign(omega, 0.05);
     const double brake = u.brake_torque_nm[i] * brake_sign;
     const double loaded_radius = tp.LoadedRadius(fzi);
-    d[3 + i] = (u.drive_torque_nm[i] - brake - fx * loaded_radius + f.my_nm) / inertia;
+    d[VehicleState::kWheelSpeed + i] = (u.drive_torque_nm[i] - brake - fx * loaded_radius + f.my_nm) / inertia;
     if (jac) {
       WheelSlipJacobian& w = jac->wheel[i];
       w.dkappa_dkappa = -avx / relax.sigma_kappa_m;
@@ -190,15 +194,15 @@ VehicleState::Vec VehicleDerivative(const VehicleParams& p, const VehicleState& 
 
   // Body: m(dvx/dt - vy*r) = sum Fx, m(dvy/dt + vx*r) = sum Fy, Jz*dr/dt = sum Mz.
   const double ax = sum_fx / m, ay = sum_fy / m;
-  d[0] = ax + s.vy_mps * r;
-  d[1] = ay - s.vx_mps * r;
-  d[2] = sum_mz / p.yaw_inertia_kgm2;
+  d[VehicleState::kVx] = ax + s.vy_mps * r;
+  d[VehicleState::kVy] = ay - s.vx_mps * r;
+  d[VehicleState::kYawRate] = sum_mz / p.yaw_inertia_kgm2;
   const double cpsi = std::cos(s.yaw_rad), spsi = std::sin(s.yaw_rad);
-  d[7] = s.vx_mps * cpsi - s.vy_mps * spsi;
-  d[8] = s.vx_mps * spsi + s.vy_mps * cpsi;
-  d[9] = r;
-  d[18] = (ax - s.ax_lt_mps2) / kLoadTransferLagS;
-  d[19] = (ay - s.ay_lt_mps2) / kLoadTransferLagS;
+  d[VehicleState::kX] = s.vx_mps * cpsi - s.vy_mps * spsi;
+  d[VehicleState::kY] = s.vx_mps * spsi + s.vy_mps * cpsi;
+  d[VehicleState::kYaw] = r;
+  d[VehicleState::kAxLt] = (ax - s.ax_lt_mps2) / kLoadTransferLagS;
+  d[VehicleState::kAyLt] = (ay - s.ay_lt_mps2) / kLoadTransferLagS;
   if (out) {
     out->ax_mps2 = ax;
     out->ay_mps2 = ay;
@@ -212,14 +216,15 @@ void SolveVehicleStiff(const VehicleStiffJacobian& j, double gh, VehicleState::V
     // The 2x2 block of (kappa', omega), by Cramer's rule; tan(alpha') alone.
     const double a11 = 1 - gh * w.dkappa_dkappa, a12 = -gh * w.dkappa_domega;
     const double a21 = -gh * w.domega_dkappa, a22 = 1 - gh * w.domega_domega;
-    const double rk = v[10 + i], rw = v[3 + i];
+    const int kappa = VehicleState::kKappa + i, omega = VehicleState::kWheelSpeed + i;
+    const double rk = v[kappa], rw = v[omega];
     const double det = a11 * a22 - a12 * a21;
-    v[10 + i] = (rk * a22 - a12 * rw) / det;
-    v[3 + i] = (a11 * rw - a21 * rk) / det;
-    v[14 + i] /= 1 - gh * w.dalpha_dalpha;
+    v[kappa] = (rk * a22 - a12 * rw) / det;
+    v[omega] = (a11 * rw - a21 * rk) / det;
+    v[VehicleState::kTanAlpha + i] /= 1 - gh * w.dalpha_dalpha;
   }
-  v[18] /= 1 + gh / kLoadTransferLagS;
-  v[19] /= 1 + gh / kLoadTransferLagS;
+  v[VehicleState::kAxLt] /= 1 + gh / kLoadTransferLagS;
+  v[VehicleState::kAyLt] /= 1 + gh / kLoadTransferLagS;
 }
 
 bool Rk4StableFor(const VehicleStiffJacobian& j, double h) {

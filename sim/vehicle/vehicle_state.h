@@ -28,10 +28,23 @@ struct VehicleState {
   double ax_lt_mps2 = 0;
   double ay_lt_mps2 = 0;
 
-  static constexpr int kSize = 3 + 4 + 3 + 4 + 4 + 2;
+  // The integrated states as one vector, laid out once here: Pack, Unpack,
+  // the derivative, the stiff solve and the non-finite report all index it
+  // by these names. The four-wheel entries run kFL..kRR from their first.
+  enum Index : int {
+    kVx = 0, kVy, kYawRate,
+    kWheelSpeed,                  // + wheel
+    kX = kWheelSpeed + 4, kY, kYaw,
+    kKappa,                       // + wheel
+    kTanAlpha = kKappa + 4,       // + wheel
+    kAxLt = kTanAlpha + 4, kAyLt,
+    kSize
+  };
   using Vec = Eigen::Matrix<double, kSize, 1>;
   Vec Pack() const;
   void Unpack(const Vec& v);
+  // The entry's name with its unit, as the non-finite report gives it ("vx_mps", "kappa_fl", ...).
+  static const char* Name(int index);
 };
 
 }  // namespace lksim
