@@ -63,7 +63,16 @@ void FrameRgb(const Scenario& sc, double at_s, const std::string& camera, int w,
   HistoryRgb(sc.params, history, camera, w, h, hud, rgb);
 }
 
-const GfxApi kApi = {kGfxApiVersion, CmdRender, CmdFigure, RenderBench, NcapSheetPng, RoadMapPng, FrameRgb, HistoryRgb};
+// Filled by name: a field added, moved or retyped in gfx_api.h fails to
+// compile here instead of shifting the commands one place along.
+const GfxApi kApi = {.version = kGfxApiVersion,
+                     .render = CmdRender,
+                     .figure = CmdFigure,
+                     .render_bench = RenderBench,
+                     .ncap_sheet_png = NcapSheetPng,
+                     .road_map_png = RoadMapPng,
+                     .frame_rgb = FrameRgb,
+                     .history_rgb = HistoryRgb};
 
 }  // namespace
 }  // namespace lksim
