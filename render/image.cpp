@@ -1,5 +1,7 @@
 #include "render/image.h"
 
+#include <cstdint>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -34,7 +36,37 @@ std::string EncodePng(const Image& img) {
   return out;
 }
 
-bool DecodePng(const std::string& bytes, Image* out, std::string* error) {
+namespace {
+
+// stb_image copies an IDAT chunk of length 0 into a buffer it has not yet
+// allocated (memcpy to a null pointer: undefined behaviour, which fuzz_png
+// found). Such a chunk carries nothing, so it is dropped before decoding;
+// past the first malformed chunk the bytes go on unchanged (stb rejects them).
+std::string WithoutEmptyIdat(const std::string& b) {
+  static const char kSignature[] = "\x89PNG\r\n\x1a\n";
+  if (b.size() < 8 || b.compare(0, 8, kSignature, 8) != 0) return b;
+  auto be32 = [&](size_t at) {
+    return static_cast<std::uint32_t>(static_cast<unsigned char>(b[at])) << 24 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(b[at + 1])) << 16 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(b[at + 2])) << 8 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(b[at + 3]));
+  };
+  std::string out = b.substr(0, 8);
+  size_t i = 8;
+  while (i + 12 <= b.size()) {  // length, type, data, CRC
+    const std::uint32_t length = be32(i);
+    if (length > b.size() - i - 12) break;
+    if (length != 0 || b.compare(i + 4, 4, "IDAT") != 0) out.append(b, i, 12 + length);
+    i += 12 + length;
+  }
+  out.append(b, i, std::string::npos);
+  return out;
+}
+
+}  // namespace
+
+bool DecodePng(const std::string& raw, Image* out, std::string* error) {
+  const std::string bytes = WithoutEmptyIdat(raw);
   int w = 0, h = 0, n = 0;
   unsigned char* data = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
                                               static_cast<int>(bytes.size()), &w, &h, &n, 4);

@@ -69,6 +69,27 @@ TEST(Image, PngRoundTripAndDiff) {
   EXPECT_NEAR(d.mean_diff, 7.0 / 24, 1e-12);
 }
 
+// An IDAT chunk of length 0 carries nothing: the image decodes as without it
+// (stb_image once copied it to a null pointer, which fuzz_png found; the
+// crashing input is in the fuzz corpus), before the data and between.
+TEST(Image, EmptyIdatChunksAreHarmless) {
+  Image a{3, 2, {}};
+  for (int i = 0; i < 24; ++i) a.rgba.push_back(static_cast<std::uint8_t>(7 * i));
+  const std::string png = EncodePng(a);
+  const std::string empty_idat("\0\0\0\0IDAT\x35\xaf\x06\x1e", 12);  // length 0, its CRC
+  const size_t first_idat = png.find("IDAT") - 4;
+  ASSERT_NE(first_idat, std::string::npos);
+  for (const std::string& with : {png.substr(0, first_idat) + empty_idat + png.substr(first_idat),
+                                  png.substr(0, first_idat) + empty_idat + empty_idat + png.substr(first_idat)}) {
+    Image b;
+    std::string error;
+    ASSERT_TRUE(DecodePng(with, &b, &error)) << error;
+    EXPECT_EQ(b.rgba, a.rgba);
+  }
+  Image c;
+  EXPECT_FALSE(DecodePng(std::string("\x89PNG\r\n\x1a\n\0\0\0\0IDAT", 16), &c, nullptr));
+}
+
 // The scene builder places the body at the CG pose and each wheel at its hub,
 // the front ones steered by delta.
 TEST(Scene, VehicleAndWheelsArePlacedFromTheState) {
