@@ -2,7 +2,16 @@ find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 include(GoogleTest)
-add_executable(lksim_tests
+# Two binaries. lksim_sim_tests links no GL library (nor ImGui nor assimp):
+# the models, the controllers, the readers, and the real `lksim` binary run
+# as a user runs it (which loads the render module itself when it draws).
+# lksim_render_tests: the renderer on OSMesa, the HUD's layout, and the
+# window's logic (session, panels) on ImGui's null pattern.
+set(lksim_test_definitions
+  LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  LKSIM_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  LKSIM_BINARY="$<TARGET_FILE:lksim>")
+add_executable(lksim_sim_tests
   test_helpers.cpp
   test_magic_formula.cpp
   test_tyre_versions.cpp
@@ -10,12 +19,8 @@ add_executable(lksim_tests
   test_cli.cpp
   test_eps_lks_models.cpp
   test_paper_cases.cpp
-  test_render.cpp
-  test_gui_logic.cpp
-  test_hud_charts.cpp
   test_properties.cpp
   test_faults.cpp
-  test_soak.cpp
   test_control_blocks.cpp
   test_envelope.cpp
   envelope.cpp
@@ -26,14 +31,24 @@ add_executable(lksim_tests
   test_smoothness.cpp
   test_opendrive.cpp
   test_traffic.cpp)
-target_include_directories(lksim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lksim_tests PRIVATE lksim_app_common lksim_render lksim_gui_logic PkgConfig::OSMESA GTest::gtest GTest::gtest_main)
-target_compile_definitions(lksim_tests PRIVATE
-  LKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  LKSIM_BUILD_DIR="${CMAKE_BINARY_DIR}"
-  LKSIM_BINARY="$<TARGET_FILE:lksim>")
-add_dependencies(lksim_tests lksim lksim_gfx)
-gtest_discover_tests(lksim_tests DISCOVERY_TIMEOUT 60)
+target_include_directories(lksim_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lksim_sim_tests PRIVATE lksim_app_common GTest::gtest GTest::gtest_main)
+target_compile_definitions(lksim_sim_tests PRIVATE ${lksim_test_definitions})
+add_dependencies(lksim_sim_tests lksim lksim_gfx)
+gtest_discover_tests(lksim_sim_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(lksim_render_tests
+  test_helpers.cpp
+  test_render.cpp
+  test_hud_charts.cpp
+  test_gui_logic.cpp
+  test_soak.cpp)
+target_include_directories(lksim_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lksim_render_tests PRIVATE lksim_app_common lksim_render lksim_gui_logic PkgConfig::OSMESA
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(lksim_render_tests PRIVATE ${lksim_test_definitions})
+add_dependencies(lksim_render_tests lksim lksim_gfx)
+gtest_discover_tests(lksim_render_tests DISCOVERY_TIMEOUT 60)
 
 # The window app's own tests (with -DLKSIM_GUI=OFF there is no window to test).
 if(TARGET lksim-gui)

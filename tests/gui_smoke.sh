@@ -35,7 +35,7 @@ work=$2
 # DRI driver (swrast, a system library) is dlclose'd by GLX before exit, so its
 # per-display allocations are reported from an "<unknown module>" that no
 # suppression can name. ASan's memory-error checks and UBSan stay on, and the
-# window's own logic (session, panels) is leak-checked in lksim_tests.
+# window's own logic (session, panels) is leak-checked in lksim_render_tests.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
 "$gui" "$work/scenario.json" --log "$work/log.csv" --screenshot-dir "$work" --layout-json "$work/layout.json" 2>"$work/stderr" &
 pid=$!
