@@ -1,7 +1,7 @@
 # The one renderer: scene building (pure), the GL 3.3 renderer, the ImGui HUD.
 # It links no GL library: executables link exactly one (OSMesa or libGL).
 # Scene building (pure geometry) is always built: the core links it.
-add_library(lksim_scene STATIC scene.cpp ground_detail.cpp image.cpp)
+add_library(lksim_scene STATIC scene.cpp ground_detail.cpp road_drawing.cpp image.cpp)
 target_include_directories(lksim_scene PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lksim_scene PUBLIC lksim_sim)
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "render/scene.h"
-#include "road/road_drawing.h"
+#include "render/road_drawing.h"
 
 namespace lksim {
 

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "road/road_drawing.h"
+#include "render/road_drawing.h"
 
 namespace lksim {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "render/ground_detail.h"
-#include "road/road_drawing.h"
+#include "render/road_drawing.h"
 
 namespace lksim {
 namespace {

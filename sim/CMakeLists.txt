@@ -22,7 +22,6 @@ add_library(lksim_sim STATIC
   road/geometry.cpp
   road/lanes.cpp
   road/network.cpp
-  road/road_drawing.cpp
   traffic/box.cpp
   traffic/traffic.cpp
   traffic/object_sensor.cpp

@@ -5,7 +5,7 @@
 #include "io/input_error.h"
 #include "io/opendrive_reader.h"
 #include "road/road.h"
-#include "road/road_drawing.h"
+#include "render/road_drawing.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::shared_ptr<const lksim::RoadNetwork> net;

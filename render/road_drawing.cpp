@@ -1,4 +1,4 @@
-#include "road/road_drawing.h"
+#include "render/road_drawing.h"
 
 #include <algorithm>
 #include <cmath>
