@@ -129,8 +129,8 @@ PlotLayout LayOutPlot(ImVec2 min, ImVec2 max, const PlotSpec& s, float fs) {
   // The title line: the title with its unit, then the legend right-aligned
   // on it, or on lines of its own under it when they would meet; the data
   // area starts below whichever is lower.
-  const std::string title = s.y_label.empty() ? s.title : s.title + " [" + s.y_label + "]";
-  L.title = {min.x + pad, min.y + 0.2f * fh, min.x + pad + width(title), min.y + 1.2f * fh};
+  L.title_text = s.y_label.empty() ? s.title : s.title + " [" + s.y_label + "]";
+  L.title = {min.x + pad, min.y + 0.2f * fh, min.x + pad + width(L.title_text), min.y + 1.2f * fh};
   const float right = max.x - 0.6f * fh;
   // Entries in drawing order right to left (the last series rightmost).
   std::vector<float> widths;
@@ -158,8 +158,8 @@ PlotLayout LayOutPlot(ImVec2 min, ImVec2 max, const PlotSpec& s, float fs) {
   }
   L.data = {min.x + pad + widest + 0.4f * fh, top, right, bottom};
   if (L.data.x1 <= L.data.x0 || L.data.y1 <= L.data.y0) return L;
-  auto X = [&](float x) { return L.data.x0 + (x - s.x_min) / (s.x_max - s.x_min) * (L.data.x1 - L.data.x0); };
-  auto Y = [&](float y) { return L.data.y1 - (y - s.y_min) / (s.y_max - s.y_min) * (L.data.y1 - L.data.y0); };
+  auto X = [&](float x) { return L.XPx(s, x); };
+  auto Y = [&](float y) { return L.YPx(s, y); };
   // Every tick gets its gridline; where labels would meet (a short chart
   // with five ticks), every k-th one its label, in the phase that labels
   // the most ticks (0 among them on a tie).
@@ -203,11 +203,10 @@ void DrawPlot(ImDrawList* dl, ImVec2 min, ImVec2 max, const PlotSpec& s, float f
   if (s.fill_background) dl->AddRectFilled(min, max, IM_COL32(kPanelRgb[0], kPanelRgb[1], kPanelRgb[2], 255));
   const PlotLayout L = LayOutPlot(min, max, s, fs);
   const ImVec2 p0(L.data.x0, L.data.y0), p1(L.data.x1, L.data.y1);
-  const std::string title = s.y_label.empty() ? s.title : s.title + " [" + s.y_label + "]";
-  dl->AddText(nullptr, fh, ImVec2(L.title.x0, L.title.y0), text, title.c_str());
+  dl->AddText(nullptr, fh, ImVec2(L.title.x0, L.title.y0), text, L.title_text.c_str());
   if (p1.x <= p0.x || p1.y <= p0.y) return;
-  auto X = [&](float x) { return p0.x + (x - s.x_min) / (s.x_max - s.x_min) * (p1.x - p0.x); };
-  auto Y = [&](float y) { return p1.y - (y - s.y_min) / (s.y_max - s.y_min) * (p1.y - p0.y); };
+  auto X = [&](float x) { return L.XPx(s, x); };
+  auto Y = [&](float y) { return L.YPx(s, y); };
   dl->PushClipRect(p0, p1, true);
   for (const PlotBand& b : s.bands)
     dl->AddRectFilled(ImVec2(X(b.x0), p0.y), ImVec2(X(b.x1), p1.y), b.color);

@@ -52,6 +52,10 @@ struct PlotLayout {
   PlotBox title{0, 0, 0, 0}, x_label{0, 0, 0, 0};
   std::vector<float> y_ticks, x_ticks;          // gridlines
   std::vector<float> y_labelled, x_labelled;    // of those, the labelled ones
+  std::string title_text;                       // the title with its unit, as drawn
+  // A data point's screen position in the data area.
+  float XPx(const PlotSpec& s, float x) const { return data.x0 + (x - s.x_min) / (s.x_max - s.x_min) * (data.x1 - data.x0); }
+  float YPx(const PlotSpec& s, float y) const { return data.y1 - (y - s.y_min) / (s.y_max - s.y_min) * (data.y1 - data.y0); }
 };
 PlotLayout LayOutPlot(ImVec2 min, ImVec2 max, const PlotSpec& spec, float font_scale = 1.0f);
 

@@ -137,16 +137,12 @@ std::vector<std::pair<double, double>> RoadPosts(const NetworkRoad& road, double
   constexpr double kFinest = 3.125;
   for (double k = std::ceil(s0 / kFinest); k * kFinest <= s1; k += 1) {
     const double s = k * kFinest;
-    const RoadPose p = road.ReferencePose(s);
-    const double spacing = DelineatorSpacing(s < 0 || s > road.length_m ? 0.0 : p.curvature_1pm);
+    const RoadsideOffsets edge = RoadsideAt(road, s);
+    const double spacing = DelineatorSpacing(s < 0 || s > road.length_m ? 0.0 : edge.pose.curvature_1pm);
     if (std::fmod(k, spacing / kFinest) != 0) continue;
-    const double c = std::clamp(s, 0.0, road.length_m);
-    const LaneSection& ls = road.sections[road.SectionIndexAt(c)];
-    const double left = Border(road, s, static_cast<int>(ls.left.size())) + beyond;
-    const double right = Border(road, s, -static_cast<int>(ls.right.size())) - beyond;
-    for (double t : {left, right}) {
+    for (double t : {edge.left_m + beyond, edge.right_m - beyond}) {
       double x, y;
-      At(p, t, &x, &y);
+      At(edge.pose, t, &x, &y);
       out.emplace_back(x, y);
     }
   }

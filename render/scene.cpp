@@ -81,6 +81,32 @@ void Post(std::vector<ColoredVertex>& out, float x, float y) {
   }
 }
 
+// Trees and bushes in 12 m slots of road s on each side, each slot's own
+// hash deciding what stands there, how far out and how tall; none beyond
+// 110 m of the car (a few pixels there).
+void AddRoadsideTrees(std::vector<ColoredVertex>& out, const NetworkRoad& road, double s0, double s1, bool extend,
+                      double car_x, double car_y) {
+  constexpr double kSlot = 12.0;
+  for (double k = std::ceil(s0 / kSlot); k * kSlot <= s1; k += 1) {
+    const int slot = static_cast<int>(k);
+    for (int side : {1, -1}) {
+      const float pick = Hash01(slot, side * 3), out_m = 4.5f + 22 * Hash01(slot, side * 5 + 1);
+      if (pick > 0.6f) continue;
+      const double s = k * kSlot + 7 * Hash01(slot, side * 7 + 2);
+      if (!extend && (s < 0 || s > road.length_m)) continue;
+      const RoadsideOffsets edge = RoadsideAt(road, s);
+      const double t = side > 0 ? edge.left_m + out_m : edge.right_m - out_m;
+      const float x = static_cast<float>(edge.pose.x_m - t * std::sin(edge.pose.heading_rad));
+      const float y = static_cast<float>(edge.pose.y_m + t * std::cos(edge.pose.heading_rad));
+      if (std::hypot(x - car_x, y - car_y) > 110) continue;
+      if (pick < 0.42f)
+        AddTree(out, x, y, 5.5f + 5 * Hash01(slot, side * 11 + 3), Hash01(slot, side * 13 + 4));
+      else
+        AddBush(out, x, y, 0.7f + 0.6f * Hash01(slot, side * 17 + 5));
+    }
+  }
+}
+
 Mat4f Pose(double x, double y, double z, double yaw) {
   Mat4f m = Mat4f::Identity();
   const float c = static_cast<float>(std::cos(yaw)), s = static_cast<float>(std::sin(yaw));
@@ -283,30 +309,9 @@ Scene BuildScene(const Params& p, const Telemetry& now, const std::vector<Eigen:
       AddQuad(sc.ground, q.quad, 0.0f, LaneColour(q.type));
   }
   // Trees and bushes beside a lone road (a map's other roads could stand
-  // where they would), in 12 m slots on each side, each slot's own hash
-  // deciding what stands there, how far out and how tall.
+  // where they would).
   if (cam.ground_detail && road.network().roads.size() == 1)
-    for (const Stretch& st : in_view) {
-      constexpr double kSlot = 12.0;
-      for (double k = std::ceil(st.s0 / kSlot); k * kSlot <= st.s1; k += 1) {
-        const int slot = static_cast<int>(k);
-        for (int side : {1, -1}) {
-          const float pick = Hash01(slot, side * 3), out_m = 4.5f + 22 * Hash01(slot, side * 5 + 1);
-          if (pick > 0.6f) continue;
-          const double s = k * kSlot + 7 * Hash01(slot, side * 7 + 2);
-          if (!st.extend && (s < 0 || s > st.road->length_m)) continue;
-          const RoadsideOffsets edge = RoadsideAt(*st.road, s);
-          const double t = side > 0 ? edge.left_m + out_m : edge.right_m - out_m;
-          const float x = static_cast<float>(edge.pose.x_m - t * std::sin(edge.pose.heading_rad));
-          const float y = static_cast<float>(edge.pose.y_m + t * std::cos(edge.pose.heading_rad));
-          if (std::hypot(x - v.x_m, y - v.y_m) > 110) continue;  // beyond, a tree is a few pixels
-          if (pick < 0.42f)
-            AddTree(sc.ground, x, y, 5.5f + 5 * Hash01(slot, side * 11 + 3), Hash01(slot, side * 13 + 4));
-          else
-            AddBush(sc.ground, x, y, 0.7f + 0.6f * Hash01(slot, side * 17 + 5));
-        }
-      }
-    }
+    for (const Stretch& st : in_view) AddRoadsideTrees(sc.ground, *st.road, st.s0, st.s1, st.extend, v.x_m, v.y_m);
   for (const MarkQuad& q : drawing.marks) AddQuad(sc.ground, q.quad, 0.012f, q.yellow ? kYellow : kWhite);
   for (const auto& [x, y] : posts) Post(sc.ground, static_cast<float>(x), static_cast<float>(y));
   // The LDW cue: the boundary about to be crossed glows amber (red once

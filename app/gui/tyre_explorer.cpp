@@ -74,10 +74,7 @@ void TyreExplorerBody(Session& s) {
                               {static_cast<float>(w.alpha_rad / kDeg) * mirror, static_cast<float>(w.mz_nm) * mirror}};
     for (int k = 0; k < 3; ++k) {
       const PlotSpec& sp = *specs[k];
-      const ImVec2 p0(layouts[k].data.x0, layouts[k].data.y0), p1(layouts[k].data.x1, layouts[k].data.y1);
-      const float x = p0.x + (vals[k][0] - sp.x_min) / (sp.x_max - sp.x_min) * (p1.x - p0.x);
-      const float y = p1.y - (vals[k][1] - sp.y_min) / (sp.y_max - sp.y_min) * (p1.y - p0.y);
-      dl->AddCircleFilled(ImVec2(x, y), 5, colors[i]);
+      dl->AddCircleFilled(ImVec2(layouts[k].XPx(sp, vals[k][0]), layouts[k].YPx(sp, vals[k][1])), 5, colors[i]);
     }
   }
   ImGui::Dummy(avail);
