@@ -10,6 +10,7 @@ using Args = std::vector<std::string>;
 
 int CmdRun(const Args& args);
 int CmdTyre(const Args& args);
+int CmdParams(const Args& args);
 int CmdBench(const Args& args);
 int CmdList(const Args& args);
 int CmdSweep(const Args& args);

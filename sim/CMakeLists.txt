@@ -1,6 +1,8 @@
 # The simulation core: pure C++ and Eigen. Loaders (sim/io/) are the only files
 # that read input; nothing here draws or writes files.
-lksim_embed_assets(${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
+# The simulation's inputs only; the shaders and the car model are render's (render/CMakeLists.txt).
+lksim_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp HEADER io/embedded_assets.h TYPE EmbeddedAsset
+                  FUNCTION EmbeddedAssets GLOBS assets/*.json assets/*.tir assets/*.xodr)
 
 add_library(lksim_sim STATIC
   tyre/magic_formula.cpp
@@ -9,6 +11,7 @@ add_library(lksim_sim STATIC
   vehicle/vehicle_model.cpp
   scenario/profile.cpp
   scenario/scenario.cpp
+  scenario/params_schema.cpp
   simulation.cpp
   controller.cpp
   plant.cpp
@@ -42,6 +45,7 @@ add_library(lksim_sim STATIC
   io/tyre_loader.cpp
   io/vehicle_loader.cpp
   io/eps_loader.cpp
+  io/param_reader.cpp
   io/scenario_loader.cpp
   io/opendrive_reader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)

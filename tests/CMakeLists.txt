@@ -30,7 +30,8 @@ add_executable(lksim_sim_tests
   test_ncap2026.cpp
   test_smoothness.cpp
   test_opendrive.cpp
-  test_traffic.cpp)
+  test_traffic.cpp
+  test_params_schema.cpp)
 target_include_directories(lksim_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lksim_sim_tests PRIVATE lksim_app_common GTest::gtest GTest::gtest_main)
 target_compile_definitions(lksim_sim_tests PRIVATE ${lksim_test_definitions})
@@ -70,6 +71,10 @@ if(TARGET lksim-gui)
   # Lane keeping in the window after a real key press: smooth and signalled (tests/gui_smooth.sh).
   add_test(NAME GuiSmooth.LaneKeepingAfterTheDriverLetsGo COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_smooth.sh $<TARGET_FILE:lksim-gui>)
   set_tests_properties(GuiSmooth.LaneKeepingAfterTheDriverLetsGo PROPERTIES TIMEOUT 120)
+
+  # Screenshots anti-aliased, the live view not (tests/gui_antialias.sh).
+  add_test(NAME GuiAntialias.ScreenshotsAreAntiAliased COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_antialias.sh $<TARGET_FILE:lksim-gui>)
+  set_tests_properties(GuiAntialias.ScreenshotsAreAntiAliased PROPERTIES TIMEOUT 120)
 
   # The turn indicator from the window's Q key suppresses lane keeping assist (tests/gui_indicator.sh).
   add_test(NAME GuiIndicator.QSuppressesLaneKeepingAssist COMMAND ${CMAKE_SOURCE_DIR}/tests/gui_indicator.sh $<TARGET_FILE:lksim-gui>)

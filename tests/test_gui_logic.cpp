@@ -156,8 +156,10 @@ TEST(Session, RewindThenReplayIsExact) {
 
 TEST(Session, ResetRestoresTheFilesValues) {
   Session s = MakeSession();
-  s.params().lks.tlc_threshold_s = 1.0;
-  s.params().friction = 0.3;
+  EXPECT_EQ(s.SetParam("lks.tlc_threshold_s", 1.0), "");
+  EXPECT_EQ(s.SetParam("road.friction", 0.3), "");
+  EXPECT_EQ(s.params().lks.tlc_threshold_s, 1.0);
+  EXPECT_EQ(s.params().friction, 0.3);
   s.Advance(0.5);
   s.Reset();
   EXPECT_EQ(s.params().lks.tlc_threshold_s, 3.5);

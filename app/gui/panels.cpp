@@ -6,8 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
+#include <string>
+#include <vector>
 
 #include "lks/assist.h"
+#include "scenario/params_schema.h"
 #include "render/hud.h"
 #include "panel_widgets.h"
 #include "tyre_explorer.h"
@@ -207,44 +210,50 @@ void StateBody(Session& s) {
   ImGui::Text("lateral offset    %+.2f m", t.lateral_offset_m);
 }
 
-// Live tuning: each change takes effect at the next step; Reset restores the file.
+// Live tuning through the parameter schema (lksim params --tunable): each
+// change takes effect at the next step; Reset restores the file. The sliders'
+// spans are the useful part of each parameter's range, in its file unit.
 void TuningBody(Session& s) {
-  Params& p = s.params();
-  ImGui::Checkbox("lane keeping on", &p.lks.enabled);
+  static std::string refused;  // the last change the schema refused, and why
+  auto set = [&](const char* path, double v) {
+    if (std::string why = s.SetParam(path, v); !why.empty()) refused = why;
+    else refused.clear();
+  };
+  bool on = s.GetParam("lks.enabled") != 0;
+  if (ImGui::Checkbox("lane keeping on", &on)) set("lks.enabled", on ? 1 : 0);
   // The lateral controller (lks.controller): a change starts it afresh.
-  int kind = 0;
-  for (int i = 0; i < static_cast<int>(std::size(kLateralControllerNames)); ++i)
-    if (kLateralControllerNames[i].kind == p.lks.controller) kind = i;
-  const char* names[std::size(kLateralControllerNames)];
-  for (size_t i = 0; i < std::size(kLateralControllerNames); ++i) names[i] = kLateralControllerNames[i].name;
+  const ParamSpec& controller = ParamOrThrow("lks.controller", "window");
+  std::vector<const char*> names;
+  for (const std::string& c : controller.choices) names.push_back(c.c_str());
+  int kind = static_cast<int>(s.GetParam(controller.path));
   PushWidthForLabels({"controller"});
-  if (ImGui::Combo("controller", &kind, names, static_cast<int>(std::size(names))))
-    p.lks.controller = kLateralControllerNames[kind].kind;
+  if (ImGui::Combo("controller", &kind, names.data(), static_cast<int>(names.size()))) set("lks.controller", kind);
   ImGui::PopItemWidth();
   struct Row {
     const char* label;
-    double* value;
+    const char* path;
     float lo, hi;
     const char* format;
-    double scale;  // shown = value * scale
   };
-  const Row rows[] = {{"TLC threshold", &p.lks.tlc_threshold_s, 0.5f, 8.0f, "%.2f s", 1},
-                      {"torque threshold", &p.lks.torque_threshold_nm, 0.2f, 5.0f, "%.2f N m", 1},
-                      {"hold time", &p.lks.hands_off_hold_s, 0.0f, 3.0f, "%.2f s", 1},
-                      {"preview time", &p.lks.preview_time_s, 0.3f, 4.0f, "%.2f s", 1},
-                      {"angle loop kp", &p.lks.pid.kp, 0.0f, 60.0f, "%.1f V/rad", 1},
-                      {"angle loop ki", &p.lks.pid.ki, 0.0f, 200.0f, "%.1f V/(rad s)", 1},
-                      {"angle loop kd", &p.lks.pid.kd, 0.0f, 2.0f, "%.2f V s/rad", 1},
-                      {"target speed", &p.speed.target_speed_mps, 0.0f, 130.0f, "%.0f km/h", 3.6},
-                      {"road friction", &p.friction, 0.1f, 1.2f, "%.2f", 1},
-                      {"assist gain", &p.eps.assist.gain_standstill, 0.0f, 15.0f, "%.1f", 1}};
+  static const Row rows[] = {{"TLC threshold", "lks.tlc_threshold_s", 0.5f, 8.0f, "%.2f s"},
+                             {"torque threshold", "lks.torque_threshold_nm", 0.2f, 5.0f, "%.2f N m"},
+                             {"hold time", "lks.hands_off_hold_s", 0.0f, 3.0f, "%.2f s"},
+                             {"preview time", "lks.preview_time_s", 0.3f, 4.0f, "%.2f s"},
+                             {"angle loop kp", "lks.pid.kp_v_per_rad", 0.0f, 60.0f, "%.1f V/rad"},
+                             {"angle loop ki", "lks.pid.ki_v_per_rad_s", 0.0f, 200.0f, "%.1f V/(rad s)"},
+                             {"angle loop kd", "lks.pid.kd_v_s_per_rad", 0.0f, 2.0f, "%.2f V s/rad"},
+                             {"target speed", "vehicle.speed_kmh", 0.0f, 130.0f, "%.0f km/h"},
+                             {"road friction", "road.friction", 0.1f, 1.2f, "%.2f"},
+                             {"assist gain", "eps.params.assist.gain_standstill", 0.0f, 15.0f, "%.1f"}};
   PushWidthForLabels({"torque threshold", "angle loop kp", "road friction"});
   for (const Row& r : rows) {
-    float f = static_cast<float>(*r.value * r.scale);
-    if (ImGui::SliderFloat(r.label, &f, r.lo, r.hi, r.format)) *r.value = f / r.scale;
+    float f = static_cast<float>(s.GetParam(r.path));
+    if (ImGui::SliderFloat(r.label, &f, r.lo, r.hi, r.format)) set(r.path, f);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", r.path, ParamOrThrow(r.path, "window").doc.c_str());
   }
   ImGui::PopItemWidth();
-  if (ImGui::Button("restore the file's values (R)")) s.Reset();
+  if (!refused.empty()) ImGui::TextColored(ImVec4(1, 0.55f, 0.45f, 1), "%s", refused.c_str());
+  if (ImGui::Button("restore the file's values (R)")) s.Reset(), refused.clear();
 }
 
 // While the scenario's scripted driver steers, the view says so, under the

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "csv_writer.h"
+#include "io/input_error.h"
 
 namespace lksim {
 
@@ -29,6 +30,15 @@ void Session::Reset() {
   input.indicator = 0;
   history_.assign(1, runner_.Observe());
   rewind_.assign(1, runner_.state());
+}
+
+std::string Session::SetParam(const std::string& path, double value) {
+  try {
+    runner_.SetParam(path, value);
+    return "";
+  } catch (const InputError& e) {
+    return e.key() + ": " + e.reason();
+  }
 }
 
 double Session::DriverTorque() const {

@@ -75,7 +75,11 @@ class Session {
   const Telemetry& Now() const { return history_.back(); }
   const std::vector<Telemetry>& History() const { return history_; }
   const Scenario& scenario() const { return sc_; }
-  Params& params() { return runner_.params(); }  // live tuning: takes effect at the next step
+  const Params& params() const { return runner_.params(); }
+  // Live tuning through the parameter schema (Runner::SetParam): takes effect
+  // at the next step; "" when set, else why not (the value is then unchanged).
+  std::string SetParam(const std::string& path, double value);
+  double GetParam(const std::string& path) const { return runner_.GetParam(path); }
   const State& state() const { return runner_.state(); }
   // Non-empty once the run has stopped on a non-finite state (the runner's
   // diagnostic); the session is then paused on the last finite state until

@@ -35,7 +35,7 @@ from ._core import InputError, NumericalError, Snapshot
 
 __version__ = _core.version
 
-__all__ = ["run", "Simulation", "Snapshot", "tyre", "render", "sweep", "asset", "Result", "InputError",
+__all__ = ["run", "Simulation", "Params", "params_schema", "Snapshot", "tyre", "render", "sweep", "asset", "Result", "InputError",
            "NumericalError", "column_names", "set_strings", "__version__"]
 
 
@@ -140,29 +140,79 @@ def run(scenario, set=None, base_dir=None):
     return Result(columns, _json.loads(summary))
 
 
-class Params:
-    """What the window's tuning panel changes, live: read and assign attributes
-    (tlc_threshold_s, torque_threshold_nm, hands_off_hold_s, preview_time_s,
-    angle_kp_v_per_rad, angle_ki_v_per_rad_s, angle_kd_v_s_per_rad,
-    target_speed_kmh, friction, assist_gain, lks_enabled)."""
+def params_schema():
+    """Every scenario parameter, as `lksim params --json` lists it: a list of
+    dicts with path, unit, default, min, max, min_exclusive, max_exclusive,
+    tunable, doc, type ("number", "bool", "choice"), required, default_note
+    and, for a choice, choices."""
+    return _json.loads(_core.params_schema())
 
-    def __init__(self, sim):
+
+_schema_paths = None
+
+
+def _paths():
+    global _schema_paths
+    if _schema_paths is None:
+        _schema_paths = [p["path"] for p in params_schema()]
+    return _schema_paths
+
+
+class Params:
+    """A Simulation's parameters by their paths in the scenario file, live.
+
+    sim.params["lks.tlc_threshold_s"] = 2.0 and sim.params.lks.tlc_threshold_s = 2.0
+    are the same change; it takes effect at the next step. Every parameter of
+    params_schema() reads; those marked tunable can be assigned, others (they
+    shape the run from its start) raise lksim.InputError, as does a value out
+    of range or one that fails a cross-check (lks.tlc_horizon_s below
+    lks.tlc_threshold_s). Bools read as bools, choices as their names
+    (sim.params.lks.controller = "preview_pid"). The flat names of earlier
+    versions (tlc_threshold_s, target_speed_kmh, friction, assist_gain, ...)
+    still work as aliases."""
+
+    def __init__(self, sim, prefix=""):
         object.__setattr__(self, "_sim", sim)
+        object.__setattr__(self, "_prefix", prefix)
+
+    def _path(self, name):
+        full = self._prefix + name
+        if full in _paths():
+            return full
+        if not self._prefix and name in dict(_core.legacy_param_names()):
+            return name
+        return None
+
+    def __getitem__(self, path):
+        return self._sim.get_param(self._prefix + path)
+
+    def __setitem__(self, path, value):
+        self._sim.set_param(self._prefix + path, value)
 
     def __getattr__(self, name):
         if name.startswith("_"):
             raise AttributeError(name)
-        value = self._sim.get_param(name)
-        return bool(value) if name == "lks_enabled" else value
+        path = self._path(name)
+        if path is not None:
+            return self._sim.get_param(path)
+        below = self._prefix + name + "."
+        if any(p.startswith(below) for p in _paths()):
+            return Params(self._sim, below)
+        raise AttributeError("no parameter '%s%s' (lksim.params_schema() lists them)" % (self._prefix, name))
 
     def __setattr__(self, name, value):
-        self._sim.set_param(name, float(value))
+        path = self._path(name)
+        if path is None:
+            raise AttributeError("no parameter '%s%s' (lksim.params_schema() lists them)" % (self._prefix, name))
+        self._sim.set_param(path, value)
 
     def __dir__(self):
-        return list(_core.tunable_names())
+        return sorted({p[len(self._prefix):].split(".")[0] for p in _paths() if p.startswith(self._prefix)})
 
-    def as_dict(self):
-        return {n: getattr(self, n) for n in _core.tunable_names()}
+    def as_dict(self, tunable_only=True):
+        """{path: value} of the (tunable) parameters under this prefix."""
+        return {p["path"]: self._sim.get_param(p["path"]) for p in params_schema()
+                if p["path"].startswith(self._prefix) and (p["tunable"] or not tunable_only)}
 
     def __repr__(self):
         return "<lksim.Params %s>" % self.as_dict()

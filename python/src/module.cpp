@@ -18,6 +18,7 @@
 #include "io/tyre_loader.h"
 #include "run/columns.h"
 #include "run/runner.h"
+#include "scenario/params_schema.h"
 #include "summary_json.h"
 #include "tyre/tyre.h"
 
@@ -75,47 +76,50 @@ py::dict Row(const Telemetry& t) {
   return out;
 }
 
-// What the window's tuning panel changes, by name: (getter, setter, lo, hi).
-struct Tunable {
-  const char* name;
-  double (*get)(const Params&);
-  void (*set)(Params&, double);
-  double lo, hi;
-};
-
-const std::vector<Tunable>& Tunables() {
-  static const std::vector<Tunable> t = {
-      {"lks_enabled", [](const Params& p) { return p.lks.enabled ? 1.0 : 0.0; },
-       [](Params& p, double v) { p.lks.enabled = v != 0; }, 0, 1},
-      {"tlc_threshold_s", [](const Params& p) { return p.lks.tlc_threshold_s; },
-       [](Params& p, double v) { p.lks.tlc_threshold_s = v; }, 0, 20},
-      {"torque_threshold_nm", [](const Params& p) { return p.lks.torque_threshold_nm; },
-       [](Params& p, double v) { p.lks.torque_threshold_nm = v; }, 1e-6, 20},
-      {"hands_off_hold_s", [](const Params& p) { return p.lks.hands_off_hold_s; },
-       [](Params& p, double v) { p.lks.hands_off_hold_s = v; }, 0, 60},
-      {"preview_time_s", [](const Params& p) { return p.lks.preview_time_s; },
-       [](Params& p, double v) { p.lks.preview_time_s = v; }, 1e-6, 10},
-      {"angle_kp_v_per_rad", [](const Params& p) { return p.lks.pid.kp; },
-       [](Params& p, double v) { p.lks.pid.kp = v; }, 0, 1000},
-      {"angle_ki_v_per_rad_s", [](const Params& p) { return p.lks.pid.ki; },
-       [](Params& p, double v) { p.lks.pid.ki = v; }, 0, 1000},
-      {"angle_kd_v_s_per_rad", [](const Params& p) { return p.lks.pid.kd; },
-       [](Params& p, double v) { p.lks.pid.kd = v; }, 0, 100},
-      {"target_speed_kmh", [](const Params& p) { return p.speed.target_speed_mps * 3.6; },
-       [](Params& p, double v) { p.speed.target_speed_mps = v / 3.6; }, 0, 250},
-      {"friction", [](const Params& p) { return p.friction; }, [](Params& p, double v) { p.friction = v; }, 0, 1.5},
-      {"assist_gain", [](const Params& p) { return p.eps.assist.gain_standstill; },
-       [](Params& p, double v) { p.eps.assist.gain_standstill = v; }, 0, 100},
+// Simulation.params takes the schema's paths (lksim params). The flat names
+// it took before the schema are still read, as aliases.
+const std::vector<std::pair<std::string, std::string>>& LegacyParamNames() {
+  static const std::vector<std::pair<std::string, std::string>> names = {
+      {"lks_enabled", "lks.enabled"},
+      {"tlc_threshold_s", "lks.tlc_threshold_s"},
+      {"torque_threshold_nm", "lks.torque_threshold_nm"},
+      {"hands_off_hold_s", "lks.hands_off_hold_s"},
+      {"preview_time_s", "lks.preview_time_s"},
+      {"angle_kp_v_per_rad", "lks.pid.kp_v_per_rad"},
+      {"angle_ki_v_per_rad_s", "lks.pid.ki_v_per_rad_s"},
+      {"angle_kd_v_s_per_rad", "lks.pid.kd_v_s_per_rad"},
+      {"target_speed_kmh", "vehicle.speed_kmh"},
+      {"friction", "road.friction"},
+      {"assist_gain", "eps.params.assist.gain_standstill"},
   };
-  return t;
+  return names;
 }
 
-const Tunable& FindTunable(const std::string& name) {
-  for (const Tunable& t : Tunables())
-    if (name == t.name) return t;
-  std::string names;
-  for (const Tunable& t : Tunables()) names.append(names.empty() ? "" : ", ").append(t.name);
-  throw InputError("params", 0, name, "not a tunable parameter (tunable: " + names + ")");
+std::string ParamPath(const std::string& name) {
+  for (const auto& [legacy, path] : LegacyParamNames())
+    if (name == legacy) return path;
+  return name;
+}
+
+// A value from Python: a number, a bool, or a choice's name.
+double ParamValue(const std::string& path, const py::handle& value) {
+  const ParamSpec& p = ParamOrThrow(path, "params");
+  if (py::isinstance<py::str>(value)) {
+    const std::string name = value.cast<std::string>();
+    const int i = p.type == ParamType::kChoice ? ChoiceIndex(p, name) : -1;
+    if (i < 0)
+      throw InputError("params", 0, path, p.type == ParamType::kChoice ? "expected " + ChoiceNames(p) + ", got '" + name + "'"
+                                                                       : "expected a number, got '" + name + "'");
+    return i;
+  }
+  return value.cast<double>();
+}
+
+// A value for Python: a bool, a choice's name, or a float.
+py::object ParamObject(const ParamSpec& p, double v) {
+  if (p.type == ParamType::kBool) return py::bool_(v != 0);
+  if (p.type == ParamType::kChoice) return py::str(p.choices.at(static_cast<size_t>(v)));
+  return py::float_(v);
 }
 
 // How a Simulation was made, enough to make it again elsewhere (pickle,
@@ -218,7 +222,7 @@ class Simulation {
   double TimeS() const { return runner_.state().time_s; }
   void Reset() {
     runner_.Restore(start_);
-    runner_.params() = scenario_.params;
+    runner_.RestoreParams(scenario_.params);
     last_inputs_ = {};
     log_.clear();
     end_reason_.clear();
@@ -241,7 +245,7 @@ class Simulation {
     if (!(s.spec == spec_))
       throw InputError("restore", 0, "snapshot", "was taken from another scenario (or other --set values)");
     runner_.Restore(s.state);
-    runner_.params() = s.params;
+    runner_.RestoreParams(s.params);
     last_inputs_ = s.last_inputs;
     log_ = s.log;
     end_reason_ = s.end_reason;
@@ -326,11 +330,9 @@ class Simulation {
 };
 
 void Simulation::SetParam(const std::string& name, double v) {
-  const Tunable& t = FindTunable(name);
-  if (!std::isfinite(v) || v < t.lo || v > t.hi)
-    throw InputError("params", 0, name, std::to_string(v) + " is outside " + std::to_string(t.lo) + ".." + std::to_string(t.hi));
-  t.set(runner_.params(), v);
-  log_.push_back({0, {}, name, v});
+  const std::string path = ParamPath(name);
+  runner_.SetParam(path, v);
+  log_.push_back({0, {}, path, v});
 }
 
 py::dict Simulation::Telemetry() const {
@@ -515,11 +517,8 @@ PYBIND11_MODULE(_core, m) {
     for (const Column& c : TelemetryColumns()) n.push_back(c.name);
     return n;
   });
-  m.def("tunable_names", [] {
-    std::vector<std::string> n;
-    for (const Tunable& t : Tunables()) n.push_back(t.name);
-    return n;
-  });
+  m.def("params_schema", [] { return ParamSchemaJson(); });
+  m.def("legacy_param_names", [] { return LegacyParamNames(); });
   py::class_<Snapshot, std::shared_ptr<Snapshot>>(m, "Snapshot")
       .def_property_readonly("time_s", [](const Snapshot& s) { return s.state.time_s; })
       .def(py::pickle([](const Snapshot& s) { return Record(s.spec, s.log); },
@@ -551,8 +550,15 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("duration_s", [](const Simulation& s) { return s.scenario().duration_s; })
       .def_property_readonly("dt_s", [](const Simulation& s) { return s.params().dt_s; })
       .def("reset", &Simulation::Reset)
-      .def("get_param", [](Simulation& s, const std::string& name) { return FindTunable(name).get(s.params()); })
-      .def("set_param", &Simulation::SetParam)
+      .def("get_param", [](const Simulation& s, const std::string& name) {
+        const std::string path = ParamPath(name);
+        const ParamSpec& p = ParamOrThrow(path, "params");
+        // What the run holds now; what the Scenario holds around it (duration_s) as loaded.
+        return ParamObject(p, p.get ? p.get(s.params()) : p.get_run(s.scenario()));
+      })
+      .def("set_param", [](Simulation& s, const std::string& name, const py::handle& value) {
+        s.SetParam(name, ParamValue(ParamPath(name), value));
+      })
       .def(py::pickle([](const Simulation& s) { return Record(s.spec(), s.log()); },
                       [](const py::tuple& t) { return FromRecord(t); }));
 }

@@ -8,13 +8,14 @@
 #include "io/text_source.h"
 
 namespace lksim {
-namespace {
 
 std::string FormatNumber(double d) {
   std::ostringstream ss;
   ss << d;
   return ss.str();
 }
+
+namespace {
 
 std::string TypeName(const Json& j) { return j.type_name(); }
 
@@ -98,19 +99,26 @@ const Json& JsonReader::Raw(const std::string& key) const {
   return obj_.at(key);
 }
 
+std::string RangeProblem(double v, const Range& r) {
+  if (!std::isfinite(v)) return "must be finite";
+  const bool lo_bad = r.lo_open ? v <= r.lo : v < r.lo;
+  const bool hi_bad = r.hi_open ? v >= r.hi : v > r.hi;
+  if (!lo_bad && !hi_bad) return "";
+  return "out of range: " + FormatNumber(v) + " (must be " + RangeText(r) + ")";
+}
+
+std::string RangeText(const Range& r) {
+  std::string want;
+  if (r.lo > -1e299) want += (r.lo_open ? "> " : ">= ") + FormatNumber(r.lo);
+  if (r.hi < 1e299) want += std::string(want.empty() ? "" : " and ") + (r.hi_open ? "< " : "<= ") + FormatNumber(r.hi);
+  return want.empty() ? "any finite number" : want;
+}
+
 double JsonReader::Number(const std::string& key, Range r) const {
   const Json& j = Raw(key);
   if (!j.is_number()) Fail(key, "expected a number, got " + TypeName(j));
   const double v = j.get<double>();
-  if (!std::isfinite(v)) Fail(key, "must be finite");
-  const bool lo_bad = r.lo_open ? v <= r.lo : v < r.lo;
-  const bool hi_bad = r.hi_open ? v >= r.hi : v > r.hi;
-  if (lo_bad || hi_bad) {
-    std::string want;
-    if (r.lo > -1e299) want += (r.lo_open ? "> " : ">= ") + FormatNumber(r.lo);
-    if (r.hi < 1e299) want += std::string(want.empty() ? "" : " and ") + (r.hi_open ? "< " : "<= ") + FormatNumber(r.hi);
-    Fail(key, "out of range: " + FormatNumber(v) + " (must be " + want + ")");
-  }
+  if (const std::string problem = RangeProblem(v, r); !problem.empty()) Fail(key, problem);
   return v;
 }
 

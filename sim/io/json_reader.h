@@ -27,6 +27,14 @@ struct Range {
   static Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
 };
 
+// "" when v lies in r, else what is wrong: "must be finite", "out of range: 0
+// (must be > 0 and <= 20)".
+std::string RangeProblem(double v, const Range& r);
+// "> 0 and <= 20"
+std::string RangeText(const Range& r);
+// The shortest text that reads back as d (C++ stream default: 6 digits).
+std::string FormatNumber(double d);
+
 class JsonReader {
  public:
   JsonReader(const Json& obj, std::string file, std::string path);

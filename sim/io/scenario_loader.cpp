@@ -3,10 +3,12 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <set>
 
 #include "io/input_error.h"
 #include "io/json_reader.h"
 #include "io/opendrive_reader.h"
+#include "io/param_reader.h"
 #include "io/text_source.h"
 #include "io/tir_reader.h"
 #include "io/eps_loader.h"
@@ -100,6 +102,12 @@ Profile ReadSteer(const JsonReader& r) {
   return p;
 }
 
+
+// A key of the road's shape, with its range and default from the schema.
+double Structural(const JsonReader& r, const std::string& path) {
+  const ParamSpec& p = ParamOrThrow(path, "schema");
+  return ReadParamValue(r, p, *ParamDefault(p));
+}
 
 RoadSegment ReadSegment(const JsonReader& r) {
   RoadSegment seg;
@@ -230,7 +238,7 @@ Road ReadRoad(const JsonReader& road, const SourceText& src, const VehicleParams
   for (const char* keyed : {"road_id", "lane_id", "start_s_m"})
     if (road.Has(keyed)) road.Fail(keyed, "only for a road from a file (road.file)");
   const double car_width = CarWidth(v);
-  const double lane = road.Number("lane_width_m", 3.5, Range::Closed(0, 20));
+  const double lane = Structural(road, "road.lane_width_m");
   if (lane <= car_width)
     road.Fail("lane_width_m", "lane (" + std::to_string(lane) + " m) is not wider than the car (" +
                                   std::to_string(car_width) + " m over the tyres)");
@@ -260,16 +268,9 @@ Road ReadRoad(const JsonReader& road, const SourceText& src, const VehicleParams
     stated.push_back(std::nullopt);
   }
   LaneMarkings markings;
-  for (const char* side : {"left_edge", "right_edge"}) {
-    const std::string style = road.String(side, "solid");
-    LaneEdge edge = LaneEdge::kSolid;
-    if (style == "dashed") edge = LaneEdge::kDashed;
-    else if (style == "road_edge") edge = LaneEdge::kRoadEdge;
-    else if (style != "solid")
-      road.Fail(side, "expected \"solid\", \"dashed\" or \"road_edge\", got '" + style + "'");
-    (std::string(side) == "left_edge" ? markings.left : markings.right) = edge;
-  }
-  markings.road_edge_offset_m = road.Number("road_edge_offset_m", 0.25, Range::Closed(0, 2));
+  markings.left = static_cast<LaneEdge>(Structural(road, "road.left_edge"));
+  markings.right = static_cast<LaneEdge>(Structural(road, "road.right_edge"));
+  markings.road_edge_offset_m = Structural(road, "road.road_edge_offset_m");
   Road built(segments, lane, start, markings);
   double s = 0;
   for (size_t i = 0; i < segments.size(); ++i) {
@@ -333,97 +334,14 @@ TrafficObject ReadTrafficObject(const JsonReader& r) {
   return o;
 }
 
-LksParams ReadLks(const JsonReader& r, LksParams p) {
-  p.enabled = r.Bool("enabled", p.enabled);
-  p.lka_enabled = r.Bool("lka_enabled", p.lka_enabled);
-  if (auto elk = r.OptionalObject("elk")) {
-    ElkParams& e = p.elk;
-    e.enabled = elk->Bool("enabled", e.enabled);
-    e.occupancy_margin_s = elk->Number("occupancy_margin_s", e.occupancy_margin_s, Range::Closed(0, 30));
-    e.alongside_margin_m = elk->Number("alongside_margin_m", e.alongside_margin_m, Range::Closed(0, 50));
-    e.front_range_m = elk->Number("front_range_m", e.front_range_m, Range::Closed(0, 1000));
-    e.front_half_fov_rad = elk->Number("front_fov_deg", 2 * e.front_half_fov_rad / kDegToRad, Range::Closed(0, 180)) / 2 * kDegToRad;
-    e.side_range_m = elk->Number("side_range_m", e.side_range_m, Range::Closed(0, 1000));
-    e.track_hold_s = elk->Number("track_hold_s", e.track_hold_s, Range::Closed(0, 60));
-    elk->Finish();
-  }
-  p.tlc_threshold_s = r.Number("tlc_threshold_s", p.tlc_threshold_s, Range::Closed(0, 20));
-  p.tlc_horizon_s = r.Number("tlc_horizon_s", p.tlc_horizon_s, Range{0, 60, true, false});
-  if (p.tlc_horizon_s < p.tlc_threshold_s) r.Fail("tlc_horizon_s", "must not be below tlc_threshold_s");
-  p.torque_threshold_nm = r.Number("torque_threshold_nm", p.torque_threshold_nm, Range{0, 20, true, false});
-  p.hands_off_hold_s = r.Number("hands_off_hold_s", p.hands_off_hold_s, Range::Closed(0, 60));
-  p.emergency_tlc_s = r.Number("emergency_tlc_s", p.emergency_tlc_s, Range::Closed(0, 20));
-  p.preview_time_s = r.Number("preview_time_s", p.preview_time_s, Range{0, 10, true, false});
-  p.release_offset_m = r.Number("release_offset_m", p.release_offset_m, Range::Closed(0, 2));
-  p.release_heading_rad = r.Number("release_heading_deg", p.release_heading_rad / kDegToRad, Range::Closed(0, 20)) * kDegToRad;
-  p.max_target_rate_radps = r.Number("max_target_rate_radps", p.max_target_rate_radps, Range{0, 100, true, false});
-  p.max_target_accel_radps2 = r.Number("max_target_accel_radps2", p.max_target_accel_radps2, Range{0, 1000, true, false});
-  p.max_voltage_v = r.Number("max_voltage_v", p.max_voltage_v, Range{0, 100, true, false});
-  p.release_steering_rad = r.Number("release_steering_deg", p.release_steering_rad / kDegToRad, Range::Closed(0, 90)) * kDegToRad;
-  p.release_lateral_speed_mps = r.Number("release_lateral_speed_mps", p.release_lateral_speed_mps, Range::Closed(0, 5));
-  p.release_ramp_s = r.Number("release_ramp_s", p.release_ramp_s, Range::Closed(0, 5));
-  if (r.Has("release_rule")) {
-    const std::string rule = r.String("release_rule");
-    // "settled" is what "controller" was called while preview_pid was the only controller.
-    if (rule == "paper") p.release_rule = ReleaseRule::kPaper;
-    else if (rule == "controller" || rule == "settled") p.release_rule = ReleaseRule::kController;
-    else r.Fail("release_rule", "expected \"controller\" (the default) or \"paper\", got '" + rule + "'");
-  }
-  if (r.Has("controller")) {
-    const std::string name = r.String("controller");
-    bool known = false;
-    for (const LateralControllerName& c : kLateralControllerNames)
-      if (name == c.name) p.controller = c.kind, known = true;
-    if (!known) r.Fail("controller", "expected \"shaped\" (the default) or \"preview_pid\", got '" + name + "'");
-  }
-  if (auto shaped = r.OptionalObject("shaped")) {
-    ShapedParams& sp = p.shaped;
-    sp.min_jerk_mps3 = shaped->Number("min_jerk_mps3", sp.min_jerk_mps3, Range{0, 50, true, false});
-    sp.max_jerk_mps3 = shaped->Number("max_jerk_mps3", sp.max_jerk_mps3, Range{0, 50, true, false});
-    if (sp.max_jerk_mps3 < sp.min_jerk_mps3) shaped->Fail("max_jerk_mps3", "must not be below min_jerk_mps3");
-    sp.max_onset_jerk_mps3 = shaped->Number("max_onset_jerk_mps3", sp.max_onset_jerk_mps3, Range{0, 100, true, false});
-    if (sp.max_onset_jerk_mps3 < sp.max_jerk_mps3) shaped->Fail("max_onset_jerk_mps3", "must not be below max_jerk_mps3");
-    sp.room_share = shaped->Number("room_share", sp.room_share, Range{0, 1, true, false});
-    sp.return_heading_rad = shaped->Number("return_heading_deg", sp.return_heading_rad / kDegToRad, Range{0, 45, true, false}) * kDegToRad;
-    sp.return_margin_m = shaped->Number("return_margin_m", sp.return_margin_m, Range::Closed(0, 2));
-    sp.centring = shaped->Bool("centring", sp.centring);
-    sp.centring_speed_mps = shaped->Number("centring_speed_mps", sp.centring_speed_mps, Range{0, 5, true, false});
-    sp.release_speed_mps = shaped->Number("release_speed_mps", sp.release_speed_mps, Range{0, 1, true, false});
-    sp.jerk_filter_s = shaped->Number("jerk_filter_s", sp.jerk_filter_s, Range{0, 2, true, false});
-    sp.max_wheel_accel_radps2 = shaped->Number("max_wheel_accel_radps2", sp.max_wheel_accel_radps2, Range{0, 1000, true, false});
-    sp.torsion_damping_s = shaped->Number("torsion_damping_s", sp.torsion_damping_s, Range::Closed(0, 1));
-    shaped->Finish();
-  }
-  if (auto hmi = r.OptionalObject("hmi")) {
-    HmiParams& h = p.hmi;
-    h.min_optical_s = hmi->Number("min_optical_s", h.min_optical_s, Range::Closed(0, 60));
-    h.repeat_window_s = hmi->Number("repeat_window_s", h.repeat_window_s, Range::Closed(0, 3600));
-    h.prolonged_intervention_s = hmi->Number("prolonged_intervention_s", h.prolonged_intervention_s, Range{0, 3600, true, false});
-    hmi->Finish();
-  }
-  p.max_lateral_accel_mps2 = r.Number("max_lateral_accel_mps2", p.max_lateral_accel_mps2, Range{0, 15, true, false});
-  if (auto pid = r.OptionalObject("pid")) {
-    p.pid.kp = pid->Number("kp_v_per_rad", p.pid.kp, Range::Closed(0, 1000));
-    p.pid.ki = pid->Number("ki_v_per_rad_s", p.pid.ki, Range::Closed(0, 1000));
-    p.pid.kd = pid->Number("kd_v_s_per_rad", p.pid.kd, Range::Closed(0, 100));
-    p.pid.derivative_filter_s = pid->Number("derivative_filter_s", p.pid.derivative_filter_s, Range::Closed(0, 1));
-    pid->Finish();
-  }
-  r.Finish();
-  return p;
-}
-
 Scenario ReadScenario(const Json& doc, const SourceText& src) {
   const JsonReader r(doc, src.name, "");
   Scenario sc;
   sc.source = src.name;
   sc.name = r.String("name", std::filesystem::path(src.name).stem().string());
   sc.description = r.String("description", "");
-  sc.duration_s = r.Number("duration_s", Range{0, 3600, true, false});
   Params& p = sc.params;
-  p.dt_s = r.Number("dt_s", Range{0, 0.02, true, false});
-  sc.output_rate_hz = r.Number("output_rate_hz", 100.0, Range{0, 10000, true, false});
-  sc.controller_rate_hz = r.Number("controller_rate_hz", 100.0, Range{0, 10000, true, false});
+  ReadParams(r, "", sc, false);  // duration_s, dt_s and the rates
   for (const char* key : {"output_rate_hz", "controller_rate_hz"}) {
     const double rate = std::string(key) == "output_rate_hz" ? sc.output_rate_hz : sc.controller_rate_hz;
     const double ratio = 1.0 / (rate * p.dt_s);
@@ -439,19 +357,14 @@ Scenario ReadScenario(const Json& doc, const SourceText& src) {
   p.vehicle = LoadVehicle(vfile, patch);
   for (const TyrePtr& t : {p.vehicle.tyre_front, p.vehicle.tyre_rear})
     for (const std::string& w : t->Warnings()) sc.warnings.push_back(w);
-  const double speed_kmh = veh.Number("speed_kmh", Range::Closed(0, 250));
-  p.speed = DefaultSpeedControl(p.vehicle, speed_kmh * kKmhToMps);
-  p.speed.target_ramp_mps2 = veh.Number("speed_ramp_kmh_per_s", 0.0, Range::Closed(-50, 50)) * kKmhToMps;
-  p.speed.enabled = veh.Bool("speed_control", true);
-  p.speed.traction.enabled = veh.Bool("traction_control", true);
-  sc.initial_speed_mps = veh.Number("initial_speed_kmh", speed_kmh, Range::Closed(0, 250)) * kKmhToMps;
-
-  sc.initial_offset_m = veh.Number("initial_offset_m", 0.0, Range::Closed(-10, 10));
-  sc.initial_heading_rad = veh.Number("initial_heading_deg", 0.0, Range::Closed(-45, 45)) * kDegToRad;
+  // The speed controller's gains follow the car; its target and the start
+  // pose are the scenario's.
+  p.speed = DefaultSpeedControl(p.vehicle, 0);
+  ReadParams(veh, "vehicle.", sc, false);
   veh.Finish();
 
   const JsonReader road = r.Object("road");
-  p.friction = road.Number("friction", Range::Closed(0, 1.5));
+  ReadParams(road, "road.", sc, false);  // friction
   p.road = ReadRoad(road, src, p.vehicle);
   if (const std::string w = IgnoredWarning(p.road.network()); !w.empty()) sc.warnings.push_back(w);
   road.Finish();
@@ -470,12 +383,14 @@ Scenario ReadScenario(const Json& doc, const SourceText& src) {
   // The angle loop's gains, and the shaped controller's active damping on
   // them, follow the column it drives unless the file sets them.
   p.lks.pid = DeriveAngleLoopGains(p.eps);
-  bool damping_given = false;
+  std::set<std::string> lks_given;
   if (auto lks = r.OptionalObject("lks")) {
-    p.lks = ReadLks(*lks, p.lks);
-    if (auto shaped = lks->OptionalObject("shaped")) damping_given = shaped->Has("torsion_damping_s");
+    lks_given = ReadParams(*lks, "lks.", sc, true);
+    lks->Finish();
   }
-  if (!damping_given) p.lks.shaped.torsion_damping_s = DeriveTorsionDamping(p.eps, p.lks.pid, p.control_period_s());
+  if (!lks_given.count("lks.shaped.torsion_damping_s"))
+    p.lks.shaped.torsion_damping_s = DeriveTorsionDamping(p.eps, p.lks.pid, p.control_period_s());
+  if (const auto problem = ValidateParams(p)) throw InputError(src.name, 0, problem->path, problem->reason);
 
   if (r.Has("traffic")) {
     const Json& arr = r.Raw("traffic");

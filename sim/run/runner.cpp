@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "io/input_error.h"
+#include "scenario/params_schema.h"
+
 namespace lksim {
 namespace {
 
@@ -23,6 +26,25 @@ Params RetimedParams(const Scenario& sc, double dt_s, int* every) {
 }
 
 }  // namespace
+
+void Runner::SetParam(const std::string& path, double value) {
+  const ParamSpec& p = ParamOrThrow(path, "params");
+  if (!p.tunable || !p.set)
+    throw InputError("params", 0, path, "not tunable live: it shapes the run from its start (set it in the scenario or with --set)");
+  if (const std::string problem = ParamValueProblem(p, value); !problem.empty())
+    throw InputError("params", 0, path, problem);
+  // Checked on a copy, so a value the cross-checks refuse changes nothing.
+  Params changed = params_;
+  p.set(changed, value);
+  if (const auto problem = ValidateParams(changed)) throw InputError("params", 0, problem->path, problem->reason);
+  params_ = std::move(changed);
+}
+
+double Runner::GetParam(const std::string& path) const {
+  const ParamSpec& p = ParamOrThrow(path, "params");
+  if (!p.get) throw InputError("params", 0, path, "not a value of the running simulation (it shapes the run from its start)");
+  return p.get(params_);
+}
 
 Runner::Runner(Params params, State start, int output_every_steps)
     : params_(std::move(params)), state_(std::move(start)), output_every_(std::max(1, output_every_steps)) {}

@@ -51,7 +51,18 @@ class Runner {
   const State& state() const { return state_; }
   void Restore(const State& s) { state_ = s; }  // rewind, restart
   const Params& params() const { return params_; }
-  Params& params() { return params_; }  // live tuning: takes effect at the next step
+  // Live tuning, through the parameter schema (scenario/params_schema.h):
+  // `path` as in the scenario file ("lks.tlc_threshold_s"), `value` in its
+  // unit there (bools 0/1, choices their index). Takes effect at the next
+  // step. Throws InputError("params", path, why) for an unknown path, one that
+  // is not tunable live, a value out of range, or one that fails the
+  // cross-checks; the parameters are then unchanged.
+  void SetParam(const std::string& path, double value);
+  // The value SetParam would have set, in the same unit.
+  double GetParam(const std::string& path) const;
+  // Back to a whole set of parameters taken from a runner (a snapshot, the
+  // scenario's own at a reset).
+  void RestoreParams(const Params& p) { params_ = p; }
   int output_every_steps() const { return output_every_; }
 
  private:

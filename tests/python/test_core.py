@@ -136,8 +136,46 @@ def test_simulation_reset_and_params():
     assert sim.telemetry() == first
     with pytest.raises(lksim.InputError, match="tlc_threshold_s"):
         sim.params.tlc_threshold_s = -1
-    with pytest.raises(lksim.InputError, match="not a tunable parameter"):
+    with pytest.raises(AttributeError, match="no parameter 'no_such_thing'"):
         sim.params.no_such_thing = 1
+
+
+def test_params_by_schema_path():
+    """Simulation.params takes the paths of lksim params, as items and as
+    nested attributes; the flat names above are aliases of the same values."""
+    sim = lksim.Simulation("paper_case1_straight")
+    assert sim.params["lks.tlc_threshold_s"] == sim.params.lks.tlc_threshold_s == sim.params.tlc_threshold_s == 3.5
+    sim.params.lks.pid.kp_v_per_rad = 25.0
+    assert sim.params["lks.pid.kp_v_per_rad"] == sim.params.angle_kp_v_per_rad == 25.0
+    sim.params["road.friction"] = 0.6
+    assert sim.params.friction == 0.6
+    # Bools and choices as Python values.
+    assert sim.params.lks.enabled is True
+    sim.params.lks.enabled = False
+    assert sim.params.lks_enabled is False
+    assert sim.params.lks.controller == "shaped"
+    sim.params.lks.controller = "preview_pid"
+    assert sim.params["lks.controller"] == "preview_pid"
+    with pytest.raises(lksim.InputError, match='expected "shaped" or "preview_pid"'):
+        sim.params.lks.controller = "pid"
+    # What shapes the run from its start reads, but is not set live.
+    assert sim.params.dt_s == sim.dt_s and sim.params.duration_s == sim.duration_s
+    with pytest.raises(lksim.InputError, match="not tunable live"):
+        sim.params.vehicle.params.mass_kg = 1500
+    # The cross-checks hold live too, and a refused value changes nothing.
+    with pytest.raises(lksim.InputError, match="must not be below tlc_threshold_s"):
+        sim.params.lks.tlc_threshold_s = 15
+    assert sim.params.lks.tlc_threshold_s == 3.5
+    assert "tlc_threshold_s" in dir(sim.params.lks) and "lks" in dir(sim.params)
+    live = sim.params.as_dict()
+    assert "lks.tlc_threshold_s" in live and "dt_s" not in live
+
+
+def test_params_schema_is_the_cli_listing(cli):
+    listed = json.loads(cli("params", "--json").stdout)
+    assert lksim.params_schema() == listed
+    for entry in listed:
+        assert {"path", "unit", "default", "min", "max", "tunable", "doc"} <= set(entry)
 
 
 def cli_error(cli, *args):

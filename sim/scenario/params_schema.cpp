@@ -1,0 +1,498 @@
+#include "scenario/params_schema.h"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "io/input_error.h"
+#include "lks/lateral_controller.h"
+
+namespace lksim {
+namespace {
+
+// The loader's conversions, exactly (the CSVs depend on their rounding).
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kKmhToMps = 1.0 / 3.6;
+
+// Accessors: a member as it is, a bool, or a member scaled from the file's unit.
+#define FIELD(m) \
+  .get = [](const Params& p) -> double { return p.m; }, .set = [](Params& p, double v) { p.m = v; }
+#define FLAG(m)                                                           \
+  .get = [](const Params& p) -> double { return p.m ? 1.0 : 0.0; }, \
+  .set = [](Params& p, double v) { p.m = v != 0; }
+#define SCALED(m, k) \
+  .get = [](const Params& p) -> double { return p.m / (k); }, .set = [](Params& p, double v) { p.m = v * (k); }
+// ...and the same for what the Scenario holds around its Params.
+#define RUN_FIELD(m)                                                    \
+  .get_run = [](const Scenario& s) -> double { return s.m; }, \
+  .set_run = [](Scenario& s, double v) { s.m = v; }
+#define RUN_SCALED(m, k)                                                      \
+  .get_run = [](const Scenario& s) -> double { return s.m / (k); }, \
+  .set_run = [](Scenario& s, double v) { s.m = v * (k); }
+
+constexpr Range kAny{-1e300, 1e300, false, false};
+Range Closed(double lo, double hi) { return Range::Closed(lo, hi); }
+Range AboveUpTo(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
+const Range kBool = Range::Closed(0, 1);
+
+std::vector<ParamSpec> Build() {
+  std::vector<ParamSpec> t = {
+      // --- Top level ---
+      {.path = "duration_s", .unit = "s", .range = AboveUpTo(0, 3600), .required = true,
+       .doc = "simulated time", RUN_FIELD(duration_s)},
+      {.path = "dt_s", .unit = "s", .range = AboveUpTo(0, 0.02), .required = true,
+       .doc = "integration step (5 ms shipped; docs/model.md)", FIELD(dt_s)},
+      {.path = "output_rate_hz", .unit = "Hz", .range = AboveUpTo(0, 10000),
+       .doc = "CSV rows per second; must divide 1/dt_s", RUN_FIELD(output_rate_hz)},
+      {.path = "controller_rate_hz", .unit = "Hz", .range = AboveUpTo(0, 10000),
+       .doc = "rate of the controllers; must divide 1/dt_s", RUN_FIELD(controller_rate_hz)},
+
+      // --- vehicle (the scenario's keys) ---
+      {.path = "vehicle.speed_kmh", .unit = "km/h", .range = Closed(0, 250), .required = true, .tunable = true,
+       .doc = "target speed of the PI speed controller; also the initial speed", SCALED(speed.target_speed_mps, kKmhToMps)},
+      {.path = "vehicle.initial_speed_kmh", .unit = "km/h", .range = Closed(0, 250), .default_note = "speed_kmh",
+       .doc = "speed at t = 0 (0: standstill)",
+       .get_run = [](const Scenario& s) -> double { return s.initial_speed_mps < 0 ? -1.0 : s.initial_speed_mps / kKmhToMps; },
+       .set_run = [](Scenario& s, double v) { s.initial_speed_mps = v < 0 ? -1.0 : v * kKmhToMps; }},
+      {.path = "vehicle.speed_ramp_kmh_per_s", .unit = "km/h/s", .range = Closed(-50, 50),
+       .doc = "the target speed rises at this rate", SCALED(speed.target_ramp_mps2, kKmhToMps)},
+      {.path = "vehicle.speed_control", .type = ParamType::kBool, .range = kBool,
+       .doc = "false: no drive torque (coasting)", FLAG(speed.enabled)},
+      {.path = "vehicle.traction_control", .type = ParamType::kBool, .range = kBool,
+       .doc = "false: the speed controller's torque is never cut (docs/model.md)", FLAG(speed.traction.enabled)},
+      {.path = "vehicle.initial_offset_m", .unit = "m", .range = Closed(-10, 10),
+       .doc = "start this far left of the lane centre", RUN_FIELD(initial_offset_m)},
+      {.path = "vehicle.initial_heading_deg", .unit = "deg", .range = Closed(-45, 45),
+       .doc = "start turned this far left of the road", RUN_SCALED(initial_heading_rad, kDegToRad)},
+
+      // --- vehicle.params: the vehicle file's keys ---
+      {.path = "vehicle.params.mass_kg", .unit = "kg", .range = AboveUpTo(0, 1e5), .required = true,
+       .doc = "m, the whole car", FIELD(vehicle.mass_kg)},
+      {.path = "vehicle.params.yaw_inertia_kgm2", .unit = "kg m^2", .range = Range::Positive(), .required = true,
+       .doc = "Jz about the CG; its dynamic index Jz / (m a b) must be 0.3-3 (road vehicles: 0.8-1.2)",
+       FIELD(vehicle.yaw_inertia_kgm2)},
+      {.path = "vehicle.params.cg_to_front_axle_m", .unit = "m", .range = AboveUpTo(0, 10), .required = true,
+       .doc = "a, CG to front axle", FIELD(vehicle.cg_to_front_axle_m)},
+      {.path = "vehicle.params.cg_to_rear_axle_m", .unit = "m", .range = AboveUpTo(0, 10), .required = true,
+       .doc = "b, CG to rear axle", FIELD(vehicle.cg_to_rear_axle_m)},
+      {.path = "vehicle.params.track_front_m", .unit = "m", .range = AboveUpTo(0, 5), .required = true,
+       .doc = "front track (tread)", FIELD(vehicle.track_front_m)},
+      {.path = "vehicle.params.track_rear_m", .unit = "m", .range = AboveUpTo(0, 5), .required = true,
+       .doc = "rear track", FIELD(vehicle.track_rear_m)},
+      {.path = "vehicle.params.cg_height_m", .unit = "m", .range = Closed(0, 5), .required = true,
+       .doc = "h, for the quasi-static load transfer", FIELD(vehicle.cg_height_m)},
+      {.path = "vehicle.params.wheel_inertia_front_kgm2", .unit = "kg m^2", .range = Closed(0.05, 50), .required = true,
+       .doc = "spin inertia of a front wheel with its tyre", FIELD(vehicle.wheel_inertia_front_kgm2)},
+      {.path = "vehicle.params.wheel_inertia_rear_kgm2", .unit = "kg m^2", .range = Closed(0.05, 50), .required = true,
+       .doc = "spin inertia of a rear wheel with its tyre", FIELD(vehicle.wheel_inertia_rear_kgm2)},
+      {.path = "vehicle.params.steering_ratio", .unit = "", .range = Closed(1, 50), .required = true,
+       .doc = "i, steering-wheel angle per road-wheel angle", FIELD(vehicle.steering_ratio)},
+      {.path = "vehicle.params.steering_lock_deg", .unit = "deg", .range = AboveUpTo(0, 1440), .required = true,
+       .doc = "steering-wheel angle at full lock, either way; at most 60 deg at the road wheels",
+       SCALED(vehicle.steering_lock_rad, kDegToRad)},
+      {.path = "vehicle.params.max_drive_torque_nm", .unit = "N m", .range = AboveUpTo(0, 1e5), .required = true,
+       .doc = "the speed controller's limit, per axle", FIELD(vehicle.max_drive_torque_nm)},
+      {.path = "vehicle.params.body_front_m", .unit = "m", .range = AboveUpTo(0, 10), .default_note = "cg_to_front_axle_m + 0.8",
+       .doc = "CG to the front bumper (collisions with other road users); not behind the front axle",
+       FIELD(vehicle.body_front_m),
+       .fallback = [](const Params& p) { return p.vehicle.cg_to_front_axle_m + 0.8; }},
+      {.path = "vehicle.params.body_rear_m", .unit = "m", .range = AboveUpTo(0, 10), .default_note = "cg_to_rear_axle_m + 0.75",
+       .doc = "CG to the rear bumper; not ahead of the rear axle", FIELD(vehicle.body_rear_m),
+       .fallback = [](const Params& p) { return p.vehicle.cg_to_rear_axle_m + 0.75; }},
+      {.path = "vehicle.params.body_width_m", .unit = "m", .range = AboveUpTo(0, 5), .default_note = "the wider track over its tyres",
+       .doc = "the body's width", FIELD(vehicle.body_width_m)},
+
+      // --- road ---
+      {.path = "road.friction", .unit = "", .range = Closed(0, 1.5), .required = true, .tunable = true,
+       .doc = "mu relative to the tyre's test surface; scales LMUX and LMUY", FIELD(friction)},
+      // The road's shape: read once into the road the loader builds, so they
+      // have a getter for their default but no setter.
+      {.path = "road.lane_width_m", .unit = "m", .range = Closed(0, 20),
+       .doc = "a segment road's lane width; must exceed the car's width over the tyres",
+       .get = [](const Params& p) -> double { return p.road.lane_width_m(); }},
+      {.path = "road.left_edge", .type = ParamType::kChoice,
+       .doc = "what bounds a segment road's lane on the left: a solid or a dashed line (beyond a dashed one the renderer "
+              "draws a neighbouring lane; the model treats both alike), or road_edge: no marking, the paved road ends "
+              "road_edge_offset_m beyond where the line would be (Euro NCAP's ELK road-edge test); lane keeping keeps to "
+              "the line's inner edge, or to the road edge",
+       .choices = {"solid", "dashed", "road_edge"},
+       .get = [](const Params&) -> double { return static_cast<double>(LaneMarkings{}.left); }},
+      {.path = "road.right_edge", .type = ParamType::kChoice, .doc = "the same on the right",
+       .choices = {"solid", "dashed", "road_edge"},
+       .get = [](const Params&) -> double { return static_cast<double>(LaneMarkings{}.right); }},
+      {.path = "road.road_edge_offset_m", .unit = "m", .range = Closed(0, 2),
+       .doc = "for a road_edge side: the road edge's distance beyond the lane's nominal edge (protocol: 0.20-0.30 m)",
+       .get = [](const Params&) -> double { return LaneMarkings{}.road_edge_offset_m; }},
+
+      // --- eps.params: the EPS file's keys ---
+      {.path = "eps.params.steering_wheel_inertia_kgm2", .unit = "kg m^2", .range = Closed(1e-4, 10), .required = true,
+       .doc = "Js, steering wheel and upper column", FIELD(eps.steering_wheel_inertia_kgm2)},
+      {.path = "eps.params.steering_wheel_damping_nms", .unit = "N m s/rad", .range = Closed(0, 100), .required = true,
+       .doc = "Bs", FIELD(eps.steering_wheel_damping_nms)},
+      {.path = "eps.params.torsion_bar_stiffness_nmprad", .unit = "N m/rad", .range = Closed(10, 1e4), .required = true,
+       .doc = "K, the torque sensor's torsion bar", FIELD(eps.torsion_bar_stiffness_nmprad)},
+      {.path = "eps.params.lower_column_inertia_kgm2", .unit = "kg m^2", .range = Closed(1e-3, 10), .required = true,
+       .doc = "Jd, lower column, rack and wheels at the column", FIELD(eps.lower_column_inertia_kgm2)},
+      {.path = "eps.params.lower_column_damping_nms", .unit = "N m s/rad", .range = Closed(0, 100), .required = true,
+       .doc = "Bd", FIELD(eps.lower_column_damping_nms)},
+      {.path = "eps.params.worm_gear_ratio", .unit = "", .range = Closed(1, 100), .required = true,
+       .doc = "Gm, motor angle per column angle", FIELD(eps.worm_gear_ratio)},
+      {.path = "eps.params.motor_inertia_kgm2", .unit = "kg m^2", .range = Closed(0, 1e-2), .required = true,
+       .doc = "Jm", FIELD(eps.motor_inertia_kgm2)},
+      {.path = "eps.params.motor_damping_nms", .unit = "N m s/rad", .range = Closed(0, 1), .required = true,
+       .doc = "Bm", FIELD(eps.motor_damping_nms)},
+      {.path = "eps.params.motor_inductance_h", .unit = "H", .range = Closed(1e-6, 1e-2), .required = true,
+       .doc = "L", FIELD(eps.motor_inductance_h)},
+      {.path = "eps.params.motor_resistance_ohm", .unit = "ohm", .range = Closed(1e-3, 10), .required = true,
+       .doc = "R", FIELD(eps.motor_resistance_ohm)},
+      {.path = "eps.params.motor_torque_constant_nmpa", .unit = "N m/A", .range = Closed(1e-3, 1), .required = true,
+       .doc = "Ka: motor torque = Ka I", FIELD(eps.motor_torque_constant_nmpa)},
+      {.path = "eps.params.motor_back_emf_vspradps", .unit = "V s/rad", .range = Closed(0, 1), .required = true,
+       .doc = "KE: back EMF per motor speed", FIELD(eps.motor_back_emf_vspradps)},
+      {.path = "eps.params.supply_voltage_v", .unit = "V", .range = AboveUpTo(0, 100), .required = true,
+       .doc = "|U| is clamped to this", FIELD(eps.supply_voltage_v)},
+      {.path = "eps.params.current_limit_a", .unit = "A", .range = AboveUpTo(0, 500), .required = true,
+       .doc = "|I| is limited to this", FIELD(eps.current_limit_a)},
+      {.path = "eps.params.mechanical_trail_m", .unit = "m", .range = Closed(-0.2, 0.2), .required = true,
+       .doc = "caster trail: the lateral force's lever about the kingpin", FIELD(eps.mechanical_trail_m)},
+      {.path = "eps.params.centering_stiffness_nmprad", .unit = "N m/rad", .range = Closed(0, 1000), .required = true,
+       .doc = "the kingpin geometry's self-centring at the column", FIELD(eps.centering_stiffness_nmprad)},
+      {.path = "eps.params.current_loop_ki_vpas", .unit = "V/(A s)", .range = Closed(0, 1e4), .required = true,
+       .doc = "integral gain of the assist's current controller", FIELD(eps.current_loop_ki_vpas)},
+      {.path = "eps.params.assist.deadband_nm", .unit = "N m", .range = Closed(0, 10), .required = true, .tunable = true,
+       .doc = "no assist while |torsion-bar torque| is below this", FIELD(eps.assist.deadband_nm)},
+      {.path = "eps.params.assist.gain_standstill", .unit = "", .range = Closed(0, 100), .required = true, .tunable = true,
+       .doc = "assist N m per N m of torsion-bar torque beyond the dead band, at 0 km/h", FIELD(eps.assist.gain_standstill)},
+      {.path = "eps.params.assist.gain_halving_speed_kmh", .unit = "km/h", .range = AboveUpTo(0, 500), .required = true,
+       .tunable = true, .doc = "the assist gain halves at this speed", FIELD(eps.assist.gain_halving_speed_kmh)},
+      {.path = "eps.params.assist.max_assist_nm", .unit = "N m", .range = Closed(0, 200), .required = true, .tunable = true,
+       .doc = "the assist torque's saturation at the column", FIELD(eps.assist.max_assist_nm)},
+
+      // --- lks: lane keeping ---
+      {.path = "lks.enabled", .type = ParamType::kBool, .range = kBool, .tunable = true,
+       .doc = "false: the coordinator never enters lane_keep", FLAG(lks.enabled)},
+      {.path = "lks.lka_enabled", .type = ParamType::kBool, .range = kBool, .tunable = true,
+       .doc = "lane keeping assist: guard the lane's lines, except on the side the turn indicator shows; false leaves "
+              "emergency lane keeping alone (docs/model.md, \"Lane keeping assist and emergency lane keeping\")",
+       FLAG(lks.lka_enabled)},
+      {.path = "lks.elk.enabled", .type = ParamType::kBool, .range = kBool, .tunable = true,
+       .doc = "emergency lane keeping: guard road edges, and lines with the lane beyond occupied, whatever the indicator shows",
+       FLAG(lks.elk.enabled)},
+      {.path = "lks.elk.occupancy_margin_s", .unit = "s", .range = Closed(0, 30),
+       .doc = "the lane beside is occupied when a seen road user will be alongside within the TLC toward it plus this",
+       FIELD(lks.elk.occupancy_margin_s)},
+      {.path = "lks.elk.alongside_margin_m", .unit = "m", .range = Closed(0, 50),
+       .doc = "alongside: within this of overlapping lengthwise", FIELD(lks.elk.alongside_margin_m)},
+      {.path = "lks.elk.front_range_m", .unit = "m", .range = Closed(0, 1000),
+       .doc = "the front radar's range from the front bumper", FIELD(lks.elk.front_range_m)},
+      {.path = "lks.elk.front_fov_deg", .unit = "deg", .range = Closed(0, 180),
+       .doc = "the front radar's whole field of view",
+       .get = [](const Params& p) -> double { return 2 * p.lks.elk.front_half_fov_rad / kDegToRad; },
+       .set = [](Params& p, double v) { p.lks.elk.front_half_fov_rad = v / 2 * kDegToRad; }},
+      {.path = "lks.elk.side_range_m", .unit = "m", .range = Closed(0, 1000),
+       .doc = "the rear-corner radars' range: each covers its side from behind up to the front bumper",
+       FIELD(lks.elk.side_range_m)},
+      {.path = "lks.elk.track_hold_s", .unit = "s", .range = Closed(0, 60),
+       .doc = "a road user stays tracked this long after it leaves every sensor's coverage (the gap just ahead of the car's "
+              "front corners)",
+       FIELD(lks.elk.track_hold_s)},
+      {.path = "lks.tlc_threshold_s", .unit = "s", .range = Closed(0, 20), .tunable = true,
+       .doc = "lane keeping when TLC is below this (paper: 3.5 s)", FIELD(lks.tlc_threshold_s)},
+      {.path = "lks.tlc_horizon_s", .unit = "s", .range = AboveUpTo(0, 60), .tunable = true,
+       .doc = "TLC is capped here (\"no crossing\"); not below tlc_threshold_s", FIELD(lks.tlc_horizon_s)},
+      {.path = "lks.torque_threshold_nm", .unit = "N m", .range = AboveUpTo(0, 20), .tunable = true,
+       .doc = "|estimated driver torque| above this: the driver is operating", FIELD(lks.torque_threshold_nm)},
+      {.path = "lks.hands_off_hold_s", .unit = "s", .range = Closed(0, 60), .tunable = true,
+       .doc = "below the torque threshold this long: hands off", FIELD(lks.hands_off_hold_s)},
+      {.path = "lks.emergency_tlc_s", .unit = "s", .range = Closed(0, 20), .tunable = true,
+       .doc = "with the driver's torque below the threshold but the hands-off hold still running, lane keeping starts at "
+              "once when TLC is under this (0: never); a torque over the threshold always wins (docs/model.md, \"Coordinator\")",
+       FIELD(lks.emergency_tlc_s)},
+      {.path = "lks.preview_time_s", .unit = "s", .range = AboveUpTo(0, 10), .tunable = true,
+       .doc = "Guo preview time T at low speed; above about 60 km/h the schedule raises it (docs/model.md)",
+       FIELD(lks.preview_time_s)},
+      {.path = "lks.controller", .type = ParamType::kChoice, .tunable = true,
+       .doc = "the lateral control law (sim/lks/lateral_controller.h): shaped, a smooth, jerk-limited correction that "
+              "stops the drift and lets go once parallel (docs/model.md, \"Smooth intervention\"); preview_pid, Guo's "
+              "preview and the angle PI (lane centring; \"Lane keeping across the envelope\"); a change mid-run starts it afresh",
+       .choices = {"shaped", "preview_pid"},
+       .get = [](const Params& p) -> double { return p.lks.controller == LateralControllerKind::kShaped ? 0 : 1; },
+       .set = [](Params& p, double v) {
+         p.lks.controller = v == 0 ? LateralControllerKind::kShaped : LateralControllerKind::kPreviewPid;
+       }},
+      {.path = "lks.release_rule", .type = ParamType::kChoice, .tunable = true,
+       .doc = "when lane keeping lets go: paper, as soon as TLC is back above the threshold (Fig. 2); controller also "
+              "needs the controller's own condition: shaped once the car is parallel inside the lane where the lane does "
+              "not curve away, preview_pid once settled (centred, parallel, able to stay in its lane with the wheel "
+              "straight for the TLC horizon); \"settled\" is read as \"controller\"",
+       .choices = {"controller", "paper"}, .aliases = {{"settled", 0}},
+       .get = [](const Params& p) -> double { return p.lks.release_rule == ReleaseRule::kController ? 0 : 1; },
+       .set = [](Params& p, double v) { p.lks.release_rule = v == 0 ? ReleaseRule::kController : ReleaseRule::kPaper; }},
+      {.path = "lks.release_offset_m", .unit = "m", .range = Closed(0, 2),
+       .doc = "preview_pid settled: |offset from the lane centre| below this (also shaped's with centring)",
+       FIELD(lks.release_offset_m)},
+      {.path = "lks.release_heading_deg", .unit = "deg", .range = Closed(0, 20),
+       .doc = "preview_pid settled: |heading error| below this", SCALED(lks.release_heading_rad, kDegToRad)},
+      {.path = "lks.release_lateral_speed_mps", .unit = "m/s", .range = Closed(0, 5),
+       .doc = "preview_pid settled: moving across the lane slower than this", FIELD(lks.release_lateral_speed_mps)},
+      {.path = "lks.release_steering_deg", .unit = "deg", .range = Closed(0, 90),
+       .doc = "preview_pid settled: the target steering-wheel angle below this", SCALED(lks.release_steering_rad, kDegToRad)},
+      {.path = "lks.release_ramp_s", .unit = "s", .range = Closed(0, 5),
+       .doc = "letting go, the motor voltage ramps to 0 over this time (still lane_keep)", FIELD(lks.release_ramp_s)},
+      {.path = "lks.max_lateral_accel_mps2", .unit = "m/s^2", .range = AboveUpTo(0, 15),
+       .doc = "the correction's lateral acceleration (UN R79, ISO 11270)", FIELD(lks.max_lateral_accel_mps2)},
+      {.path = "lks.max_target_rate_radps", .unit = "rad/s", .range = AboveUpTo(0, 100),
+       .doc = "preview_pid: cap on the column target's rate", FIELD(lks.max_target_rate_radps)},
+      {.path = "lks.max_target_accel_radps2", .unit = "rad/s^2", .range = AboveUpTo(0, 1000),
+       .doc = "preview_pid: cap on the column target's acceleration", FIELD(lks.max_target_accel_radps2)},
+      {.path = "lks.max_voltage_v", .unit = "V", .range = AboveUpTo(0, 100), .tunable = true,
+       .doc = "lane keeping's voltage limit (|U| is within the supply anyway)", FIELD(lks.max_voltage_v)},
+      {.path = "lks.pid.kp_v_per_rad", .unit = "V/rad", .range = Closed(0, 1000), .tunable = true,
+       .default_note = "derived from the EPS (18.2 for the shipped one)",
+       .doc = "the column-angle loop's proportional gain (both controllers)", FIELD(lks.pid.kp)},
+      {.path = "lks.pid.ki_v_per_rad_s", .unit = "V/(rad s)", .range = Closed(0, 1000), .tunable = true,
+       .default_note = "derived from the EPS (54.6 for the shipped one)",
+       .doc = "the column-angle loop's integral gain", FIELD(lks.pid.ki)},
+      {.path = "lks.pid.kd_v_s_per_rad", .unit = "V s/rad", .range = Closed(0, 100), .tunable = true,
+       .default_note = "derived from the EPS (0 for the shipped one)",
+       .doc = "the column-angle loop's derivative gain", FIELD(lks.pid.kd)},
+      {.path = "lks.pid.derivative_filter_s", .unit = "s", .range = Closed(0, 1), .tunable = true,
+       .default_note = "derived from the EPS (0.02 for the shipped one)",
+       .doc = "time constant of the derivative's low-pass", FIELD(lks.pid.derivative_filter_s)},
+      {.path = "lks.shaped.min_jerk_mps3", .unit = "m/s^3", .range = AboveUpTo(0, 50),
+       .doc = "the least lateral jerk a correction ramps at", FIELD(lks.shaped.min_jerk_mps3)},
+      {.path = "lks.shaped.max_jerk_mps3", .unit = "m/s^3", .range = AboveUpTo(0, 50),
+       .doc = "the most, as an average over 0.5 s (ISO 11270); not below min_jerk_mps3", FIELD(lks.shaped.max_jerk_mps3)},
+      {.path = "lks.shaped.max_onset_jerk_mps3", .unit = "m/s^3", .range = AboveUpTo(0, 100),
+       .doc = "the most at any instant, in an emergency (toward a road edge, or more than 0.3 m past a line); "
+              "not below max_jerk_mps3",
+       FIELD(lks.shaped.max_onset_jerk_mps3)},
+      {.path = "lks.shaped.room_share", .unit = "", .range = AboveUpTo(0, 1),
+       .doc = "a correction plans to stop the drift within this share of the room left", FIELD(lks.shaped.room_share)},
+      {.path = "lks.shaped.return_heading_deg", .unit = "deg", .range = AboveUpTo(0, 45),
+       .doc = "back from outside the lane at no more than this angle to it...", SCALED(lks.shaped.return_heading_rad, kDegToRad)},
+      {.path = "lks.shaped.return_margin_m", .unit = "m", .range = Closed(0, 2),
+       .doc = "...until the wheels are as far inside as they went out, up to this", FIELD(lks.shaped.return_margin_m)},
+      {.path = "lks.shaped.centring", .type = ParamType::kBool, .range = kBool,
+       .doc = "back to the lane's centre before letting go, as the paper's Fig. 10 (the paper cases set it)",
+       FLAG(lks.shaped.centring)},
+      {.path = "lks.shaped.centring_speed_mps", .unit = "m/s", .range = AboveUpTo(0, 5),
+       .doc = "toward the centre at most this fast (on curves, or with centring)", FIELD(lks.shaped.centring_speed_mps)},
+      {.path = "lks.shaped.release_speed_mps", .unit = "m/s", .range = AboveUpTo(0, 1),
+       .doc = "parallel: moving across the lane slower than this", FIELD(lks.shaped.release_speed_mps)},
+      {.path = "lks.shaped.jerk_filter_s", .unit = "s", .range = AboveUpTo(0, 2),
+       .doc = "the correction's jerk is smoothed by two first-order stages of at least this much in all...",
+       FIELD(lks.shaped.jerk_filter_s)},
+      {.path = "lks.shaped.max_wheel_accel_radps2", .unit = "rad/s^2", .range = AboveUpTo(0, 1000),
+       .doc = "...and so that no step of the jerk turns the steering wheel with more angular acceleration than this",
+       FIELD(lks.shaped.max_wheel_accel_radps2)},
+      {.path = "lks.shaped.torsion_damping_s", .unit = "s", .range = Closed(0, 1),
+       .default_note = "derived from the EPS (0.039 for the shipped one)",
+       .doc = "active damping of the steering wheel's torsion mode: motor torque per torsion-bar torque rate",
+       FIELD(lks.shaped.torsion_damping_s)},
+      {.path = "lks.hmi.min_optical_s", .unit = "s", .range = Closed(0, 60), .tunable = true,
+       .doc = "UN R79's optical signal lasts at least this (the acoustic one too)", FIELD(lks.hmi.min_optical_s)},
+      {.path = "lks.hmi.repeat_window_s", .unit = "s", .range = Closed(0, 3600), .tunable = true,
+       .doc = "an intervention within this of the previous one, the driver not steering in between, sounds the acoustic signal",
+       FIELD(lks.hmi.repeat_window_s)},
+      {.path = "lks.hmi.prolonged_intervention_s", .unit = "s", .range = AboveUpTo(0, 3600), .tunable = true,
+       .doc = "an intervention longer than this sounds it from then on", FIELD(lks.hmi.prolonged_intervention_s)},
+  };
+  for (ParamSpec& p : t)
+    if (p.type == ParamType::kChoice) p.range = Closed(0, static_cast<double>(p.choices.size() - 1));
+  return t;
+}
+
+#undef FIELD
+#undef FLAG
+#undef SCALED
+#undef RUN_FIELD
+#undef RUN_SCALED
+
+std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
+
+}  // namespace
+
+std::string ChoiceNames(const ParamSpec& p) {
+  std::string out;
+  for (size_t i = 0; i < p.choices.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == p.choices.size() ? " or " : ", ") + Quoted(p.choices[i]);
+  return out;
+}
+
+const std::vector<ParamSpec>& ParamSchema() {
+  static const std::vector<ParamSpec> table = Build();
+  return table;
+}
+
+const ParamSpec* FindParam(const std::string& path) {
+  for (const ParamSpec& p : ParamSchema())
+    if (p.path == path) return &p;
+  return nullptr;
+}
+
+const ParamSpec& ParamOrThrow(const std::string& path, const std::string& who) {
+  if (const ParamSpec* p = FindParam(path)) return *p;
+  std::vector<std::string> paths;
+  for (const ParamSpec& p : ParamSchema()) paths.push_back(p.path);
+  const std::string near = NearestKey(path, paths);
+  throw InputError(who, 0, path, "unknown parameter" + (near.empty() ? std::string(" (lksim params lists them)")
+                                                                      : " (did you mean '" + near + "'?)"));
+}
+
+double ParamGet(const ParamSpec& p, const Scenario& sc) { return p.get_run ? p.get_run(sc) : p.get(sc.params); }
+
+void ParamSet(const ParamSpec& p, Scenario& sc, double value) {
+  if (p.set_run) p.set_run(sc, value);
+  else p.set(sc.params, value);
+}
+
+std::optional<double> ParamDefault(const ParamSpec& p) {
+  if (p.required || !p.default_note.empty() || !(p.get || p.get_run)) return std::nullopt;
+  static const Scenario defaults;
+  return ParamGet(p, defaults);
+}
+
+std::string ParamValueText(const ParamSpec& p, double value) {
+  switch (p.type) {
+    case ParamType::kBool: return value != 0 ? "true" : "false";
+    case ParamType::kChoice: {
+      const size_t i = static_cast<size_t>(value);
+      return i < p.choices.size() ? Quoted(p.choices[i]) : FormatNumber(value);
+    }
+    case ParamType::kNumber: break;
+  }
+  return FormatNumber(value);
+}
+
+int ChoiceIndex(const ParamSpec& p, const std::string& name) {
+  for (size_t i = 0; i < p.choices.size(); ++i)
+    if (p.choices[i] == name) return static_cast<int>(i);
+  for (const auto& [alias, value] : p.aliases)
+    if (alias == name) return value;
+  return -1;
+}
+
+std::string ParamValueProblem(const ParamSpec& p, double value) {
+  switch (p.type) {
+    case ParamType::kBool:
+      return value == 0 || value == 1 ? "" : "expected true or false (1 or 0), got " + FormatNumber(value);
+    case ParamType::kChoice:
+      return value >= 0 && value < static_cast<double>(p.choices.size()) && value == std::floor(value)
+                 ? ""
+                 : "expected " + ChoiceNames(p) + " (0-" + std::to_string(p.choices.size() - 1) + "), got " +
+                       FormatNumber(value);
+    case ParamType::kNumber: break;
+  }
+  return RangeProblem(value, p.range);
+}
+
+std::optional<ParamProblem> ValidateVehicle(const VehicleParams& v) {
+  constexpr double kSixtyDegRad = 60 * kDegToRad;
+  // The yaw inertia a car of this mass and axle layout can have: the dynamic
+  // index Jz / (m a b) of road vehicles is 0.8-1.2; 0.3-3 is generous.
+  const double dynamic_index = v.yaw_inertia_kgm2 / (v.mass_kg * v.cg_to_front_axle_m * v.cg_to_rear_axle_m);
+  if (dynamic_index < 0.3 || dynamic_index > 3)
+    return ParamProblem{"vehicle.params.yaw_inertia_kgm2", "gives a dynamic index Jz / (m a b) of " +
+                                                               std::to_string(dynamic_index) +
+                                                               ", outside 0.3-3 (road vehicles: 0.8-1.2)"};
+  if (v.steering_lock_rad / v.steering_ratio > kSixtyDegRad)
+    return ParamProblem{"vehicle.params.steering_lock_deg", "gives a road-wheel angle beyond 60 deg at this steering_ratio"};
+  if (v.body_front_m < v.cg_to_front_axle_m)
+    return ParamProblem{"vehicle.params.body_front_m", "the front bumper is behind the front axle"};
+  if (v.body_rear_m < v.cg_to_rear_axle_m)
+    return ParamProblem{"vehicle.params.body_rear_m", "the rear bumper is ahead of the rear axle"};
+  return std::nullopt;
+}
+
+std::optional<ParamProblem> ValidateParams(const Params& p) {
+  if (auto v = ValidateVehicle(p.vehicle)) return v;
+  const LksParams& l = p.lks;
+  if (l.tlc_horizon_s < l.tlc_threshold_s) return ParamProblem{"lks.tlc_horizon_s", "must not be below tlc_threshold_s"};
+  if (l.shaped.max_jerk_mps3 < l.shaped.min_jerk_mps3)
+    return ParamProblem{"lks.shaped.max_jerk_mps3", "must not be below min_jerk_mps3"};
+  if (l.shaped.max_onset_jerk_mps3 < l.shaped.max_jerk_mps3)
+    return ParamProblem{"lks.shaped.max_onset_jerk_mps3", "must not be below max_jerk_mps3"};
+  return std::nullopt;
+}
+
+std::string ParamSchemaJson(bool only_tunable) {
+  using nlohmann::ordered_json;
+  ordered_json list = ordered_json::array();
+  auto bound = [](double b) { return std::fabs(b) > 1e299 ? ordered_json() : ordered_json(b); };
+  for (const ParamSpec& p : ParamSchema()) {
+    if (only_tunable && !p.tunable) continue;
+    ordered_json o;
+    o["path"] = p.path;
+    o["unit"] = p.unit;
+    const std::optional<double> def = ParamDefault(p);
+    if (!def) o["default"] = nullptr;
+    else if (p.type == ParamType::kBool) o["default"] = *def != 0;
+    else if (p.type == ParamType::kChoice) o["default"] = p.choices[static_cast<size_t>(*def)];
+    else o["default"] = *def;
+    const bool number = p.type == ParamType::kNumber;
+    o["min"] = number ? bound(p.range.lo) : ordered_json();
+    o["max"] = number ? bound(p.range.hi) : ordered_json();
+    o["min_exclusive"] = number && p.range.lo_open;
+    o["max_exclusive"] = number && p.range.hi_open;
+    o["tunable"] = p.tunable;
+    o["doc"] = p.doc;
+    o["type"] = p.type == ParamType::kNumber ? "number" : p.type == ParamType::kBool ? "bool" : "choice";
+    o["required"] = p.required;
+    o["default_note"] = p.default_note;
+    if (p.type == ParamType::kChoice) o["choices"] = p.choices;
+    list.push_back(o);
+  }
+  return list.dump(2) + "\n";
+}
+
+namespace {
+
+std::string RangeCell(const ParamSpec& p) {
+  if (p.type == ParamType::kBool) return "bool";
+  if (p.type == ParamType::kChoice) return ChoiceNames(p);
+  const Range& r = p.range;
+  const bool lo = r.lo > -1e299, hi = r.hi < 1e299;
+  std::string out;
+  if (lo && hi) {
+    out.append(r.lo_open ? "(" : "[").append(FormatNumber(r.lo)).append(", ").append(FormatNumber(r.hi));
+    out.append(r.hi_open ? ")" : "]");
+  } else if (lo) {
+    out.append(r.lo_open ? "> " : "≥ ").append(FormatNumber(r.lo));
+  } else if (hi) {
+    out.append(r.hi_open ? "< " : "≤ ").append(FormatNumber(r.hi));
+  }
+  return out;
+}
+
+// A table cell: a '|' in the text would end it.
+std::string Cell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+std::string DefaultCell(const ParamSpec& p) {
+  if (p.required) return "required";
+  if (!p.default_note.empty()) return p.default_note;
+  const std::optional<double> d = ParamDefault(p);
+  return d ? ParamValueText(p, *d) : "";
+}
+
+}  // namespace
+
+std::string ParamTableMarkdown(const std::string& prefix) {
+  std::string out = "| key | unit | default | range | live | meaning |\n|---|---|---|---|---|---|\n";
+  for (const ParamSpec& p : ParamSchema()) {
+    if (p.path.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string key = p.path.substr(prefix.size());
+    // Only this level's keys and its plain sub-objects (lks.elk.*), not other sections (vehicle.params.*).
+    if (prefix.empty() && key.find('.') != std::string::npos) continue;
+    if (prefix == "vehicle." && key.find('.') != std::string::npos) continue;
+    out += "| `" + key + "` | " + Cell(p.unit) + " | " + Cell(DefaultCell(p)) + " | " + Cell(RangeCell(p)) + " | " +
+           (p.tunable ? "yes" : "") + " | " + Cell(p.doc) + " |\n";
+  }
+  return out;
+}
+
+}  // namespace lksim
