@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "gfx_loader.h"
 #include "progress.h"
+#include "io/scenario_loader.h"
 #include "run/ncap.h"
 #include "run/runner.h"
 
@@ -80,8 +81,9 @@ lateral position.
   --trace-dir DIR each test's trace as a CSV (the columns of lksim run), named
                   TEST_SIDE_SPEEDkmh_VLATmps[_offset+0.25m].csv; the driver torque
                   column is the steering robot's
-  --base SCENARIO the vehicle, EPS and lane keeping settings come from this
-                  scenario (default ncap_base); --set overrides it
+  --base SCENARIO the vehicle, EPS, friction and lane keeping settings come
+                  from this scenario (default ncap_base), with the --set
+                  overrides; each test sets its own road, speed, path and driver
 Progress goes to stderr. Exit 0 when every test passes, 1 when any fails.
 )";
 
@@ -171,7 +173,8 @@ int CmdNcap(const Args& args) {
   for (const NcapTest& t : NcapGrid(protocol))
     if (!a.Has("--only") || NcapTestName(t).find(*a.Value("--only")) != std::string::npos) grid.push_back(t);
   if (grid.empty()) throw UsageError{"--only " + *a.Value("--only") + ": no test of the grid has that in its name"};
-  NcapScenario(grid.front(), base, a.Values("--set"));  // bad input fails before any test runs
+  // Read once, before any test runs (bad input fails here); the runner takes the value.
+  const Scenario base_scenario = LoadScenario(base, a.Values("--set"));
 
   std::vector<NcapResult> results(grid.size());
   std::vector<std::string> errors(grid.size());
@@ -186,7 +189,7 @@ int CmdNcap(const Args& args) {
           trace = std::make_unique<AtomicFile>(*dir + "/" + NcapTestName(grid[i]) + ".csv");
         }
         bool header = false;  // written with the first sample, which says how many targets the test has
-        results[i] = RunNcapTest(grid[i], base, a.Values("--set"), [&](const Telemetry& t) {
+        results[i] = RunNcapTest(grid[i], base_scenario, [&](const Telemetry& t) {
           if (!trace) return;
           if (!header) WriteCsvHeader(trace->stream(), t.targets.size()), header = true;
           WriteCsvRow(trace->stream(), t);
@@ -217,7 +220,7 @@ int CmdNcap(const Args& args) {
       p2026 ? nlohmann::json{{"protocol", "euro_ncap_2026_ldc"}, {"rows", rows}, {"points", PointsJson(points)}} : rows;
   WriteFileAtomically(*a.Value("--json"), out.dump(2) + "\n");
   if (a.Has("--png")) {
-    const Scenario sc = NcapScenario(grid.front(), base, a.Values("--set"));
+    const Scenario sc = NcapScenario(grid.front(), base_scenario);
     const std::string title = (p2026 ? "Euro NCAP 2026 Lane Departure Collisions: " : "Euro NCAP lane support: ") + base;
     Gfx().ncap_sheet_png(results, sc.params, w, h, title, *a.Value("--png"));
   }

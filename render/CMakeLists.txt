@@ -20,7 +20,11 @@ target_include_directories(lksim_imgui_gl3 PUBLIC ${IMGUI_INCLUDE_DIRS} ${LKSIM_
 target_compile_definitions(lksim_imgui_gl3 PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
 target_compile_options(lksim_imgui_gl3 PRIVATE -include ${CMAKE_SOURCE_DIR}/render/imgui_gl_forced_include.h -w)
 
-add_library(lksim_render STATIC renderer.cpp vehicle_model.cpp plot.cpp hud.cpp ncap_sheet.cpp road_map.cpp imgui_layer.cpp frame.cpp)
+# The shaders and the car model, built into the renderer (render_files.h).
+lksim_embed_files(${CMAKE_CURRENT_BINARY_DIR}/render_files_data.cpp HEADER render/render_files.h TYPE RenderFile
+                  FUNCTION RenderFiles GLOBS shaders/*.glsl assets/*.obj assets/*.mtl)
+add_library(lksim_render STATIC renderer.cpp vehicle_model.cpp render_files.cpp ${CMAKE_CURRENT_BINARY_DIR}/render_files_data.cpp
+            plot.cpp hud.cpp ncap_sheet.cpp road_map.cpp imgui_layer.cpp frame.cpp)
 # Our backend object comes before -limgui, so the archive's own copy (which
 # loads libGL.so.1 itself) is never linked.
 target_link_libraries(lksim_render PUBLIC lksim_scene lksim_imgui_gl3 PkgConfig::IMGUI PkgConfig::ASSIMP)

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "io/text_source.h"
+#include "render/render_files.h"
 
 namespace lksim {
 namespace {
@@ -25,10 +25,16 @@ GLuint Compile(GLenum type, const std::string& src, const std::string& name) {
   return s;
 }
 
-// Shaders come from shaders/ (embedded in the binary, or on disk beside it).
+// The shaders are built into the render module (render_files.h): the ones
+// it was built with, wherever it runs.
+std::string Shader(const std::string& name) {
+  if (auto text = BuiltInRenderFile("shaders/" + name)) return *text;
+  throw std::runtime_error("shader " + name + " is not built into the render module");
+}
+
 GLuint Program(const std::string& stem) {
-  const std::string vs = ReadSource("shaders/" + stem + ".vert.glsl").text;
-  const std::string fs = ReadSource("shaders/" + stem + ".frag.glsl").text;
+  const std::string vs = Shader(stem + ".vert.glsl");
+  const std::string fs = Shader(stem + ".frag.glsl");
   const GLuint p = glCreateProgram();
   const GLuint v = Compile(GL_VERTEX_SHADER, vs, stem + ".vert"), f = Compile(GL_FRAGMENT_SHADER, fs, stem + ".frag");
   glAttachShader(p, v);

@@ -12,8 +12,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "io/input_error.h"
-#include "io/text_source.h"
+#include "render/render_files.h"
 
 namespace lksim {
 namespace {
@@ -47,26 +46,16 @@ class BytesStream : public Assimp::IOStream {
   size_t pos_ = 0;
 };
 
-// Lets assimp read through ReadSource: files on disk, or the assets embedded
-// in the binary (the model and the .mtl it names).
+// Lets assimp read through ReadModelFile: files on disk, or the model and
+// the .mtl it names built into the render module.
 class SourceIOSystem : public Assimp::IOSystem {
  public:
-  bool Exists(const char* path) const override {
-    try {
-      ReadSource(path);
-      return true;
-    } catch (const InputError&) {
-      return false;
-    }
-  }
+  bool Exists(const char* path) const override { return ReadModelFile(path).has_value(); }
   char getOsSeparator() const override { return '/'; }
   Assimp::IOStream* Open(const char* path, const char* mode) override {
     if (std::strchr(mode, 'w')) return nullptr;
-    try {
-      return new BytesStream(ReadSource(path).text);
-    } catch (const InputError&) {
-      return nullptr;
-    }
+    std::optional<std::string> bytes = ReadModelFile(path);
+    return bytes ? new BytesStream(std::move(*bytes)) : nullptr;
   }
   void Close(Assimp::IOStream* stream) override { delete stream; }
 };

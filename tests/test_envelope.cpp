@@ -72,7 +72,7 @@ TEST(Ncap, EveryTestOfTheGridPasses) {
   const auto grid = NcapGrid();
   ASSERT_EQ(grid.size(), 52u);
   for (const NcapTest& t : grid) {
-    const NcapResult r = RunNcapTest(t);
+    const NcapResult r = RunNcapTest(t, LoadScenario("ncap_base"));
     EXPECT_TRUE(r.pass) << t.test << " " << t.speed_kmh << " km/h " << t.lateral_velocity_mps << " m/s " << t.side
                         << ": DTLE " << r.dtle_m;
     EXPECT_NEAR(r.drift_lateral_velocity_mps, t.lateral_velocity_mps, 0.05) << t.test;
@@ -84,7 +84,7 @@ TEST(Ncap, EveryTestOfTheGridPasses) {
 TEST(Ncap, FailsWithoutLaneKeeping) {
   NcapTest t;
   t.test = "lka_solid", t.speed_kmh = 72, t.lateral_velocity_mps = 0.3, t.side = "left";
-  const NcapResult r = RunNcapTest(t, "paper_case1_straight", {"lks.enabled=false"});
+  const NcapResult r = RunNcapTest(t, LoadScenario("paper_case1_straight", {"lks.enabled=false"}));
   EXPECT_FALSE(r.pass);
   EXPECT_LT(r.dtle_m, -0.3);
 }

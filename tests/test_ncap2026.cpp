@@ -56,7 +56,7 @@ Synthetic Make(NcapMeasure measure, double limit, Offset e, Rate rate, Fill fill
   t.test = "synthetic", t.speed_kmh = 70, t.lateral_velocity_mps = 0.5, t.side = "right";
   t.marking = "solid", t.measure = measure, t.limit = limit;
   Synthetic s;
-  s.params = NcapScenario(t).params;
+  s.params = NcapScenario(t, LoadScenario("ncap_base")).params;
   s.result.spec = t;
   s.result.drift_start_s = 0.5;
   s.result.drift_lateral_velocity_mps = 0.5;
@@ -285,7 +285,7 @@ TEST(Ncap2026, TargetsAreSynchronisedToTheirImpactLocationAndLaneKeepingAvoidsTh
   for (const NcapTest& t : NcapGrid("2026")) {
     if (t.target.type.empty() || t.range != "standard") continue;
     std::vector<Telemetry> trace;
-    const NcapResult off = RunNcapTest(t, "ncap_base", {"lks.enabled=false"}, [&](const Telemetry& x) { trace.push_back(x); });
+    const NcapResult off = RunNcapTest(t, LoadScenario("ncap_base", {"lks.enabled=false"}), [&](const Telemetry& x) { trace.push_back(x); });
     ASSERT_TRUE(off.impact) << NcapTestName(t);
     EXPECT_FALSE(off.pass);
     double location = -1;
@@ -311,7 +311,7 @@ TEST(Ncap2026, TargetsAreSynchronisedToTheirImpactLocationAndLaneKeepingAvoidsTh
     const double across = t.lateral_velocity_mps * 0.01 / width;
     const double closing = std::fabs(t.speed_kmh - t.target.speed_kmh) / 3.6 * 0.01 / length;
     EXPECT_NEAR(location, t.target.impact_location, (t.target.oncoming ? across : closing) + 0.005) << NcapTestName(t);
-    const NcapResult on = RunNcapTest(t);
+    const NcapResult on = RunNcapTest(t, LoadScenario("ncap_base"));
     EXPECT_TRUE(on.pass) << NcapTestName(t) << " gap " << on.min_gap_m;
     EXPECT_FALSE(on.impact) << NcapTestName(t);
   }

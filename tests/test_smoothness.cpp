@@ -96,9 +96,9 @@ TEST(Smoothness, NcapGrids) {
       // The override test's robot holds the wheel: its torque is not ringing.
       if (t.measure == NcapMeasure::kOverrideTorque) continue;
       std::vector<Telemetry> rows;
-      const NcapResult r = RunNcapTest(t, "ncap_base", {}, [&](const Telemetry& x) { rows.push_back(x); });
+      const NcapResult r = RunNcapTest(t, LoadScenario("ncap_base"), [&](const Telemetry& x) { rows.push_back(x); });
       // From when the robot has let go (0.1 s after the drift's start).
-      const Scenario sc = NcapScenario(t);
+      const Scenario sc = NcapScenario(t, LoadScenario("ncap_base"));
       const Smoothness s = test::SmoothnessOf(sc.params, rows, r.drift_start_s + 0.1);
       ExpectSmooth(s, std::string(protocol) + " " + NcapTestName(t));
       worst.torsion_bar_deviation_nm = std::max(worst.torsion_bar_deviation_nm, s.torsion_bar_deviation_nm);

@@ -5,7 +5,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/scenario_loader.h"
 #include "lks/lane_keeping.h"
 #include "run/runner.h"
 #include "sensing.h"
@@ -65,7 +64,7 @@ struct Drive {
     // torque fall as a driver's would (the hands-off hold, or at once when a
     // departure is imminent). The scenario's own lks.enabled decides whether
     // it is switched on at all.
-    runner.params().lks.enabled = false;
+    runner.SetParam("lks.enabled", 0);
   }
   bool holds() const { return t.measure == NcapMeasure::kOverrideTorque; }
   // One step; the inputs it drove with.
@@ -79,7 +78,7 @@ struct Drive {
       arc = false;
       drift_start_s = s.time_s;
       drift_lateral_velocity_mps = side * view.lateral_speed_mps;
-      runner.params().lks.enabled = lks_enabled;
+      runner.SetParam("lks.enabled", lks_enabled ? 1 : 0);
     }
     if (arc || holds()) {
       // Holding on, the robot drives the straight drift: its curvature 0.
@@ -113,10 +112,10 @@ double TargetLaneOffset(const NcapTest& t) {
 // share of the car's length from its rear. The car does not react to a
 // kinematic target, so the path driven with lane keeping off and no target
 // is the path with one: record it, and place the target on it.
-double SynchroniseTarget(const NcapTest& t, const std::string& base, const std::vector<std::string>& sets) {
-  std::vector<std::string> off = sets;
-  off.push_back("lks.enabled=false");
-  Drive d(t, NcapScenario(t, base, off));
+double SynchroniseTarget(const NcapTest& t, const Scenario& base) {
+  Scenario off = NcapScenario(t, base);
+  off.params.lks.enabled = false;
+  Drive d(t, off);
   const TrafficObject o = NcapTrafficObject(t, 0);
   // The road is the straight along +x from the origin, the car's lane
   // centred on y = 0: station = x, offset = y.
@@ -212,39 +211,43 @@ TrafficObject NcapTrafficObject(const NcapTest& t, double start_station_m) {
   return o;
 }
 
-Scenario NcapScenario(const NcapTest& t, const std::string& base, const std::vector<std::string>& extra) {
+Scenario NcapScenario(const NcapTest& t, const Scenario& base) {
+  Scenario sc = base;
+  Params& p = sc.params;
   const double v = t.speed_kmh / 3.6;
   const double side = t.side == "left" ? 1.0 : -1.0;
-  std::vector<std::string> sets = {
-      "vehicle.speed_kmh=" + std::to_string(t.speed_kmh),
-      "vehicle.initial_offset_m=" + std::to_string(side * t.path_offset_m), "vehicle.initial_heading_deg=0",
-      "road.lane_width_m=" + std::to_string(kLaneWidthM),
-      "road.segments=[{\"type\":\"straight\",\"length_m\":" + std::to_string(v * (kMaxTestS + 5) + 100) + "}]",
-      "driver.torque_nm=[[0,0]]",
-      "duration_s=" + std::to_string(kMaxTestS)};
-  const bool left = side > 0;
-  sets.push_back(std::string(left ? "road.left_edge=" : "road.right_edge=") + t.marking);
-  sets.push_back(std::string(left ? "road.right_edge=" : "road.left_edge=") + "solid");
-  sets.push_back("road.road_edge_offset_m=" + std::to_string(kRoadEdgeBeyondLineM));
+  p.speed.target_speed_mps = t.speed_kmh * (1.0 / 3.6);  // as the loader converts vehicle.speed_kmh
+  sc.initial_offset_m = side * t.path_offset_m;
+  sc.initial_heading_rad = 0;
+  // A straight lane with the tested marking on the tested side (or the road
+  // edge beyond where its line would be), a solid line on the other.
+  LaneMarkings marks;
+  const LaneEdge tested = t.marking == "dashed" ? LaneEdge::kDashed : t.marking == "road_edge" ? LaneEdge::kRoadEdge : LaneEdge::kSolid;
+  (side > 0 ? marks.left : marks.right) = tested;
+  (side > 0 ? marks.right : marks.left) = LaneEdge::kSolid;
+  marks.road_edge_offset_m = kRoadEdgeBeyondLineM;
+  p.road = Road({{RoadSegment::Kind::kStraight, v * (kMaxTestS + 5) + 100, 0, 0}}, kLaneWidthM, RoadPose{}, marks);
+  // The robot's torque replaces any driver or steer table of the base.
+  p.steering = SteeringInput::kDriverTorque;
+  p.driver_torque_nm = Profile{};
+  p.driver_torque_nm.kind = Profile::Kind::kTable;
+  p.driver_torque_nm.table = {{0, 0}};
   // Intentional departures: the indicator on toward the side 1.0 s before the arc.
-  if (t.indicator)
-    sets.push_back(std::string("driver.indicator=[[") + std::to_string(kStraightS - kIndicatorLeadS) + ",\"" +
-                   t.side + "\"]]");
-  sets.insert(sets.end(), extra.begin(), extra.end());
-  Scenario sc = LoadScenario(base, sets);
+  if (t.indicator) p.indicator = {{kStraightS - kIndicatorLeadS, static_cast<int>(side)}};
+  p.traffic.clear();
+  sc.duration_s = kMaxTestS;
   sc.name = t.test + "_" + t.side + "_" + std::to_string(static_cast<int>(t.speed_kmh)) + "kmh";
   return sc;
 }
 
-NcapResult RunNcapTest(const NcapTest& t, const std::string& base, const std::vector<std::string>& sets,
-                       const TelemetrySink& sink) {
+NcapResult RunNcapTest(const NcapTest& t, const Scenario& base, const TelemetrySink& sink) {
   NcapResult r;
   r.spec = t;
   r.pass_limit_m = t.limit;
-  Scenario sc = NcapScenario(t, base, sets);
+  Scenario sc = NcapScenario(t, base);
   const bool target = !t.target.type.empty();
   if (target) {
-    r.target_start_s_m = SynchroniseTarget(t, base, sets);
+    r.target_start_s_m = SynchroniseTarget(t, base);
     sc.params.traffic = {NcapTrafficObject(t, r.target_start_s_m)};
   }
   Drive d(t, sc);

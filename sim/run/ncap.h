@@ -91,11 +91,13 @@ std::string NcapTestName(const NcapTest& t);
 // The 2023 protocol's arc for a test speed (unintentional drift).
 double NcapArcRadius(double speed_kmh);
 
-// The scenario a test runs on: the shipped compact car on a straight lane of
-// 3.5 m with the tested marking (or the road edge 0.25 m beyond the line).
-// `base` is a scenario file whose vehicle, EPS and lks settings are kept.
-Scenario NcapScenario(const NcapTest& t, const std::string& base = "ncap_base",
-                      const std::vector<std::string>& sets = {});
+// The scenario a test runs on: `base`'s car, EPS and lks settings (the CLI
+// loads the shipped ncap_base unless told otherwise) on a straight lane of
+// 3.5 m with the tested marking (or the road edge 0.25 m beyond the line), at
+// the test's speed and path offset, the robot's torque in place of any driver
+// table, no other road users but the test's. Takes values: the runner reads
+// no file.
+Scenario NcapScenario(const NcapTest& t, const Scenario& base);
 
 // The test's target as a road user starting at a station: in lane +1 (the
 // tested side's), at its distance from the line.
@@ -104,8 +106,7 @@ TrafficObject NcapTrafficObject(const NcapTest& t, double start_station_m);
 // Runs one test; `sink` (when set) sees every output sample. A test with a
 // target first drives its path with lane keeping off to synchronise the
 // target (the protocol's impact location), then runs with it.
-NcapResult RunNcapTest(const NcapTest& t, const std::string& base = "ncap_base",
-                       const std::vector<std::string>& sets = {}, const TelemetrySink& sink = nullptr);
+NcapResult RunNcapTest(const NcapTest& t, const Scenario& base, const TelemetrySink& sink = nullptr);
 
 // What a test measures from its trace (every output sample from the robot's
 // release on, the drift's start and lateral velocity filled in `r`): fills
