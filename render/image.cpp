@@ -96,6 +96,7 @@ ImageDiff CompareImages(const Image& a, const Image& b) {
     d.max_diff = std::max(d.max_diff, worst);
     std::uint8_t* px = &d.visual.rgba[4 * i];
     const std::uint8_t grey = static_cast<std::uint8_t>((px[0] + px[1] + px[2]) / 6);
+    if (worst > 40) ++d.strong_pixels;
     if (worst > 0) {
       ++d.differing_pixels;
       px[0] = static_cast<std::uint8_t>(std::min(255, 128 + worst));

@@ -23,6 +23,7 @@ struct ImageDiff {
   int max_diff = 0;           // largest |a - b| over all channels, 0..255
   double mean_diff = 0;       // mean |a - b| over all channels
   long differing_pixels = 0;  // pixels where any channel differs
+  long strong_pixels = 0;     // pixels where a channel differs by more than 40 (of 255)
   Image visual;               // the diff picture: grey copy of a, differences in red
 };
 

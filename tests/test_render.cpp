@@ -10,6 +10,7 @@
 
 #include "io/scenario_loader.h"
 #include "render/image.h"
+#include "render/render_files.h"
 #include "render/hud.h"
 #include "render/renderer.h"
 #include "render/scene.h"
@@ -56,6 +57,17 @@ TEST(Image, UniformFrameIsDetected) {
   EXPECT_FALSE(IsUniform(black));
 }
 
+// The renderer's shaders and models are its own, built into the render module.
+TEST(RenderFiles, ShadersAndModelsAreBuiltIn) {
+  for (const char* path : {"shaders/mesh.vert.glsl", "shaders/mesh.frag.glsl", "assets/models/compact_car.obj"}) {
+    const auto bytes = BuiltInRenderFile(path);
+    ASSERT_TRUE(bytes) << path;
+    EXPECT_EQ(*bytes, test::ReadFile(std::string(LKSIM_SOURCE_DIR "/") + path)) << path;
+  }
+  EXPECT_FALSE(BuiltInRenderFile("assets/scenarios/paper_case1_straight.json"));
+  EXPECT_FALSE(ReadModelFile("no/such/model.obj"));
+}
+
 TEST(Image, PngRoundTripAndDiff) {
   Image a{3, 2, {}};
   for (int i = 0; i < 24; ++i) a.rgba.push_back(static_cast<std::uint8_t>(10 * i));
@@ -67,6 +79,9 @@ TEST(Image, PngRoundTripAndDiff) {
   EXPECT_EQ(d.max_diff, 7);
   EXPECT_EQ(d.differing_pixels, 1);
   EXPECT_NEAR(d.mean_diff, 7.0 / 24, 1e-12);
+  EXPECT_EQ(d.strong_pixels, 0);
+  b.rgba[0] += 41, b.rgba[9] += 40;  // pixel 0 by more than 40, pixel 2 by exactly 40
+  EXPECT_EQ(CompareImages(a, b).strong_pixels, 1);
 }
 
 // An IDAT chunk of length 0 carries nothing: the image decodes as without it
@@ -323,11 +338,14 @@ TEST(RenderGuards, NullGlVersionIsAnError) {
 }
 
 // Golden images. OSMesa's llvmpipe is bit-identical from run to run on one
-// machine; the thresholds allow what differs between x86-64 CPUs (llvmpipe
+// machine; the thresholds allow what differs between x86-64 CPUs: llvmpipe
 // vectorises shading for the host's SIMD width, which can move a rounding in
-// an edge pixel): max 40 of 255 on a channel (25 seen on one edge pixel
-// between two machines of this workplace), mean 0.05 (what guards the
-// picture: a moved car or line changes thousands of pixels).
+// an edge pixel (25 of 255 seen between two machines of this workplace), and
+// glibc's libm picks its code path by CPU (FMA, AVX-512), which moves a run's
+// last bits, so a thin chart trace at a sharp spot (the TLC spike of case 2)
+// can land a pixel over (161 pixels, 45 levels, seen on an AVX-512 machine).
+// So: at most 100 pixels off by more than 40 levels, and a mean of 0.05 (what
+// guards the picture: a moved car or line changes thousands of pixels).
 // On failure the actual and the diff image are written beside the build.
 // LKSIM_UPDATE_GOLDEN=1 rewrites the goldens.
 struct Golden {
@@ -364,12 +382,12 @@ TEST(Golden, FramesMatchTheGoldens) {
     ASSERT_EQ(a.width, b.width);
     ASSERT_EQ(a.height, b.height);
     const ImageDiff d = CompareImages(a, b);
-    const bool ok = d.max_diff <= 40 && d.mean_diff <= 0.05;
+    const bool ok = d.strong_pixels <= 100 && d.mean_diff <= 0.05;
     if (!ok) {
       std::ofstream(out_dir + "/" + g.name + "_diff.png", std::ios::binary) << EncodePng(d.visual);
     }
     EXPECT_TRUE(ok) << g.name << ": max " << d.max_diff << " mean " << d.mean_diff << " (" << d.differing_pixels
-                    << " px); actual and diff in " << out_dir;
+                    << " px differ, " << d.strong_pixels << " by more than 40); actual and diff in " << out_dir;
   }
 }
 
