@@ -1,5 +1,5 @@
-// The EPS and lane keeping models against closed-form results (model-notes
-// section 6): EPS statics, the motor current step, TLC on a straight road and
+// The EPS and lane keeping models against closed-form results (docs/model.md):
+// EPS statics, the motor current step, TLC on a straight road and
 // on an arc, the preview driver on a circle, the detector, road geometry.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The 7-DOF plant against independent results (model-notes section 6):
+// The 7-DOF plant against independent results (docs/model.md):
 // linear single-track yaw gain, free rolling, the friction limit, standstill,
 // mirror symmetry, determinism and integrator convergence.
 #include <gtest/gtest.h>
@@ -172,7 +172,7 @@ TEST(VehiclePhysics, NonFiniteStateStopsTheRunWithItsName) {
 namespace lksim {
 namespace {
 
-// Model-notes check 2: in the linear range the step-steer yaw-rate response
+// Independent check: in the linear range the step-steer yaw-rate response
 // matches the linear 2-DOF single-track model (same mass, inertia, a, b and
 // Cf, Cr = 2|Kya| at the static loads), driven by the same input.
 TEST(VehiclePhysics, StepSteerMatchesLinearSingleTrackInLinearRange) {

@@ -1,5 +1,5 @@
 #pragma once
-// Column-type EPS dynamics (paper eqs. 4-6, model-notes section 4):
+// Column-type EPS dynamics (paper eqs. 4-6; docs/model.md, "EPS"):
 //
 //   Js theta_s''  = Th - K (theta_s - theta_d) - Bs theta_s'
 //   (Jd + Gm^2 Jm) theta_d'' = K (theta_s - theta_d) + Gm Ka I

@@ -3,7 +3,7 @@
 // coordinates: delta_sw = (2 i L / d^2) [f(t+T) - y(t) - T y'(t)], d = v T,
 // where the bracket is minus the lateral offset from the centreline of the
 // point the car reaches in T on its present velocity. On a circle of
-// curvature rho this gives i L rho (model-notes section 3).
+// curvature rho this gives i L rho (docs/model.md).
 
 #include "road/road.h"
 #include "vehicle/vehicle_state.h"

@@ -1,5 +1,5 @@
 #pragma once
-// Time to lane crossing (model-notes section 5): the first time a front
+// Time to lane crossing (docs/model.md, "TLC"): the first time a front
 // wheel's outer edge reaches its lane boundary, on the path predicted from the
 // present motion. In the road frame the heading error grows at
 // v * (vehicle curvature - road curvature); the offset follows as
