@@ -1,5 +1,6 @@
 #pragma once
-// MP4 export: raw RGBA frames piped to ffmpeg (H.264, yuv420p), written to a
+// MP4 export: frames piped to ffmpeg (H.264, yuv420p; converted to YUV 4:2:0
+// here when their size is even, else sent as RGBA), written to a
 // temporary name and renamed by Finish(); removed if Finish() never runs.
 // ffmpeg is started with an argument vector (posix_spawnp), no shell: any
 // character in the path is the path's.
@@ -13,6 +14,8 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
+#include <cstdint>
 
 #include "render/image.h"
 
@@ -40,7 +43,13 @@ class VideoWriter {
   std::deque<Image> queue_;
   bool closing_ = false, failed_ = false;
   std::thread writer_;
+  bool yuv_ = false;
+  std::vector<std::uint8_t> yuv_buffer_;
 };
+
+// An RGBA frame of even width and height as planar YUV 4:2:0 (BT.601 limited
+// range: Y 16-235, U and V 16-240, chroma the mean of each 2x2 block).
+void ToYuv420(const Image& f, std::vector<std::uint8_t>* out);
 
 // True when `ffmpeg` is on PATH.
 bool FfmpegAvailable();

@@ -43,8 +43,9 @@ add_executable(lksim_render_tests
   test_render.cpp
   test_hud_charts.cpp
   test_gui_logic.cpp
-  test_soak.cpp)
-target_include_directories(lksim_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  test_soak.cpp
+  ${CMAKE_SOURCE_DIR}/app/video_writer.cpp)  # its frame conversion, tested on its own
+target_include_directories(lksim_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(lksim_render_tests PRIVATE lksim_app_common lksim_render lksim_gui_logic PkgConfig::OSMESA
                       GTest::gtest GTest::gtest_main)
 target_compile_definitions(lksim_render_tests PRIVATE ${lksim_test_definitions})

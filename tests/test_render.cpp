@@ -15,6 +15,7 @@
 #include "render/renderer.h"
 #include "render/scene.h"
 #include "render/vehicle_model.h"
+#include "video_writer.h"
 
 #include <Eigen/Geometry>
 #include "run/runner.h"
@@ -398,6 +399,38 @@ TEST(Golden, FramesMatchTheGoldens) {
 // (full instead of limited) moves the Y mean by about 10, swapped or
 // misplaced chroma by tens, flipped rows by far more. ffmpeg converts our
 // RGBA frames; this pins what it does to the formula.
+// The writer's own RGBA to YUV 4:2:0 against BT.601's formulas in floating
+// point (Y per pixel; U, V from each 2x2 block's mean): within one level,
+// the integer coefficients' rounding.
+TEST(Video, Yuv420ConversionIsBt601) {
+  Image f{6, 4, {}};
+  std::uint32_t seed = 12345;
+  for (int i = 0; i < 6 * 4; ++i)
+    for (int c = 0; c < 4; ++c) f.rgba.push_back(static_cast<std::uint8_t>((seed = seed * 1664525u + 1013904223u) >> 24));
+  for (int c = 0; c < 4; ++c) f.rgba[c] = 255, f.rgba[4 + c] = 0;  // the extremes, side by side
+  std::vector<std::uint8_t> yuv;
+  ToYuv420(f, &yuv);
+  ASSERT_EQ(yuv.size(), 6u * 4 * 3 / 2);
+  auto at = [&](int x, int y, int c) { return f.rgba[4 * (y * 6 + x) + c] / 255.0; };
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 6; ++x)
+      EXPECT_NEAR(yuv[y * 6 + x], 16 + 65.481 * at(x, y, 0) + 128.553 * at(x, y, 1) + 24.966 * at(x, y, 2), 1.0)
+          << x << "," << y;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 3; ++x) {
+      double r = 0, g = 0, b = 0;
+      for (int k = 0; k < 4; ++k) {
+        r += at(2 * x + k % 2, 2 * y + k / 2, 0) / 4;
+        g += at(2 * x + k % 2, 2 * y + k / 2, 1) / 4;
+        b += at(2 * x + k % 2, 2 * y + k / 2, 2) / 4;
+      }
+      EXPECT_NEAR(yuv[24 + y * 3 + x], 128 - 37.797 * r - 74.203 * g + 112.0 * b, 1.0) << "U " << x << "," << y;
+      EXPECT_NEAR(yuv[30 + y * 3 + x], 128 + 112.0 * r - 93.786 * g - 18.214 * b, 1.0) << "V " << x << "," << y;
+    }
+  EXPECT_EQ(yuv[0], 235);  // white
+  EXPECT_EQ(yuv[1], 16);   // black
+}
+
 TEST(Video, ColoursAreBt601LimitedRange) {
   const std::string dir = test::TempDir();
   std::string out;
