@@ -12,7 +12,7 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 REQUIRED CONFIG)
 message(STATUS "lksim: the Python module is built for ${Python3_EXECUTABLE} (${Python3_VERSION})")
 
-set(LKSIM_PYTHON ${Python3_EXECUTABLE} CACHE INTERNAL "the interpreter the module is built for")
+set(LKSIM_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the interpreter the module is built for")
 set(pkg ${CMAKE_BINARY_DIR}/python/lksim)
 # Which interpreter this is for, so that another one gets a clear message.
 file(WRITE ${pkg}/_build.py "# Written by python/CMakeLists.txt.\npython = '${Python3_EXECUTABLE}'\nversion = '${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}'\n")

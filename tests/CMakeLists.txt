@@ -92,12 +92,12 @@ if(TARGET lksim_python)
   set(py_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "LKSIM_BINARY=$<TARGET_FILE:lksim>"
              "LKSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR}" "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg")
   foreach(t core sweep research)
-    add_test(NAME Python.${t} COMMAND ${LKSIM_PYTHON} -m pytest -q -p no:cacheprovider
+    add_test(NAME Python.${t} COMMAND ${LKSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${t}.py WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     set_tests_properties(Python.${t} PROPERTIES ENVIRONMENT "${py_env}" TIMEOUT 300)
   endforeach()
   add_test(NAME Python.NotebookExecutes
-           COMMAND ${LKSIM_PYTHON} -m jupyter nbconvert --to notebook --execute --ExecutePreprocessor.timeout=600
+           COMMAND ${LKSIM_PYTHON_EXECUTABLE} -m jupyter nbconvert --to notebook --execute --ExecutePreprocessor.timeout=600
                    --output-dir ${CMAKE_BINARY_DIR}/notebook_out ${CMAKE_SOURCE_DIR}/docs/notebooks/vehicle_dynamics.ipynb
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   # Its own inline backend (no MPLBACKEND), as a notebook user has it.
