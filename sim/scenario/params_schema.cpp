@@ -30,10 +30,9 @@ constexpr double kKmhToMps = 1.0 / 3.6;
   .get_run = [](const Scenario& s) -> double { return s.m / (k); }, \
   .set_run = [](Scenario& s, double v) { s.m = v * (k); }
 
-constexpr Range kAny{-1e300, 1e300, false, false};
 Range Closed(double lo, double hi) { return Range::Closed(lo, hi); }
 Range AboveUpTo(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
-const Range kBool = Range::Closed(0, 1);
+constexpr Range kBool{0, 1, false, false};  // constant-initialised: the table may be built during another file's static init
 
 std::vector<ParamSpec> Build() {
   std::vector<ParamSpec> t = {
