@@ -26,10 +26,11 @@ mid-run (the window's tuning panel, Python's Simulation.params) and what it does
   --tunable          only the parameters that can change mid-run
 )";
 
-std::string RangeText(const ParamSpec& p) {
+// What values the parameter takes, as the text listing says it.
+std::string AllowedValues(const ParamSpec& p) {
   if (p.type == ParamType::kBool) return "true | false";
   if (p.type == ParamType::kChoice) return ChoiceNames(p);
-  return lksim::RangeText(p.range);
+  return RangeText(p.range);
 }
 
 }  // namespace
@@ -57,7 +58,7 @@ int CmdParams(const Args& args) {
     const std::optional<double> def = ParamDefault(p);
     const std::string def_text = p.required ? "required" : def ? ParamValueText(p, *def) : p.default_note;
     std::cout << p.path << std::string(width + 2 - p.path.size(), ' ') << (p.tunable ? "live  " : "      ") << "["
-              << (p.unit.empty() ? "-" : p.unit) << "] default " << def_text << "; " << RangeText(p) << "\n"
+              << (p.unit.empty() ? "-" : p.unit) << "] default " << def_text << "; " << AllowedValues(p) << "\n"
               << std::string(width + 8, ' ') << p.doc << "\n";
   }
   return 0;

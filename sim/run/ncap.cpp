@@ -7,6 +7,7 @@
 
 #include "lks/lane_keeping.h"
 #include "run/runner.h"
+#include "scenario/params_schema.h"
 #include "sensing.h"
 
 namespace lksim {
@@ -222,7 +223,10 @@ Scenario NcapScenario(const NcapTest& t, const Scenario& base) {
   // A straight lane with the tested marking on the tested side (or the road
   // edge beyond where its line would be), a solid line on the other.
   LaneMarkings marks;
-  const LaneEdge tested = t.marking == "dashed" ? LaneEdge::kDashed : t.marking == "road_edge" ? LaneEdge::kRoadEdge : LaneEdge::kSolid;
+  // The marking by the name road.left_edge takes ("solid", "dashed", "road_edge").
+  const int marking = ChoiceIndex(ParamOrThrow("road.left_edge", "ncap"), t.marking);
+  if (marking < 0) throw std::invalid_argument("NCAP test marking '" + t.marking + "' is not a road edge style");
+  const LaneEdge tested = static_cast<LaneEdge>(marking);
   (side > 0 ? marks.left : marks.right) = tested;
   (side > 0 ? marks.right : marks.left) = LaneEdge::kSolid;
   marks.road_edge_offset_m = kRoadEdgeBeyondLineM;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "io/input_error.h"
@@ -33,6 +34,13 @@ constexpr double kKmhToMps = 1.0 / 3.6;
 Range Closed(double lo, double hi) { return Range::Closed(lo, hi); }
 Range AboveUpTo(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
 constexpr Range kBool{0, 1, false, false};  // constant-initialised: the table may be built during another file's static init
+
+// lks.controller's choices: the controllers' own names (lateral_controller.h).
+std::vector<std::string> ControllerNames() {
+  std::vector<std::string> names;
+  for (const LateralControllerName& c : kLateralControllerNames) names.push_back(c.name);
+  return names;
+}
 
 std::vector<ParamSpec> Build() {
   std::vector<ParamSpec> t = {
@@ -214,11 +222,13 @@ std::vector<ParamSpec> Build() {
        .doc = "the lateral control law (sim/lks/lateral_controller.h): shaped, a smooth, jerk-limited correction that "
               "stops the drift and lets go once parallel (docs/model.md, \"Smooth intervention\"); preview_pid, Guo's "
               "preview and the angle PI (lane centring; \"Lane keeping across the envelope\"); a change mid-run starts it afresh",
-       .choices = {"shaped", "preview_pid"},
-       .get = [](const Params& p) -> double { return p.lks.controller == LateralControllerKind::kShaped ? 0 : 1; },
-       .set = [](Params& p, double v) {
-         p.lks.controller = v == 0 ? LateralControllerKind::kShaped : LateralControllerKind::kPreviewPid;
-       }},
+       .choices = ControllerNames(),
+       .get = [](const Params& p) -> double {
+         for (size_t i = 0; i < std::size(kLateralControllerNames); ++i)
+           if (kLateralControllerNames[i].kind == p.lks.controller) return static_cast<double>(i);
+         return 0;
+       },
+       .set = [](Params& p, double v) { p.lks.controller = kLateralControllerNames[static_cast<size_t>(v)].kind; }},
       {.path = "lks.release_rule", .type = ParamType::kChoice, .tunable = true,
        .doc = "when lane keeping lets go: paper, as soon as TLC is back above the threshold (Fig. 2); controller also "
               "needs the controller's own condition: shaped once the car is parallel inside the lane where the lane does "
