@@ -15,6 +15,7 @@ add_library(lksim_sim STATIC
   scenario/params_schema.cpp
   simulation.cpp
   steady_start.cpp
+  steering_authority.cpp
   controller.cpp
   plant.cpp
   sensing.cpp

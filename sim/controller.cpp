@@ -94,6 +94,7 @@ void DetectAndPredict(const Params& p, double dt, State& s, TickInputs& in, cons
   l.left_margin_m = r.bounds.left_m - std::max(r.edge_offset_m[kFL], r.edge_offset_m[kRL]);
   l.right_margin_m = std::min(r.edge_offset_m[kFR], r.edge_offset_m[kRR]) - r.bounds.right_m;
   l.tlc_s = s.tlc_s;
+  l.friction = p.friction;
   l.left_unmarked = r.bounds.left_unmarked;
   l.right_unmarked = r.bounds.right_unmarked;
   l.left_occupied = s.lane_occupied_left;

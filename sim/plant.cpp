@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 
 #include "integrator.h"
+#include "steering_authority.h"
 
 namespace lksim {
 namespace {
@@ -54,11 +55,7 @@ VehicleInputs VehicleInputsFor(const Params& p, const State& s, double delta) {
   return u;
 }
 
-double RoadTorque(const Params& p, const VehicleOutputs& f) {
-  double m = 0;
-  for (int i : {kFL, kFR}) m += f.wheel[i].mz_nm - p.eps.mechanical_trail_m * f.wheel[i].fy_n;
-  return -m / p.vehicle.steering_ratio;
-}
+double RoadTorque(const Params& p, const VehicleOutputs& f) { return TyreColumnTorque(p.vehicle, p.eps, f); }
 
 void IntegrateCoupled(const Params& p, State& s, double driver_torque) {
   const double h = p.dt_s;

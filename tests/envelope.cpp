@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include "lks/lane_keeping.h"
 #include "run/runner.h"
 #include "sensing.h"
+#include "steering_authority.h"
 
 namespace lksim::test {
 namespace {
@@ -27,6 +29,14 @@ constexpr double kIdealLatencyS = 0.3;
 // The share of the tyres' friction an emergency may use (docs/model.md,
 // "Authority that grows with the danger").
 constexpr double kFrictionShare = 0.8;
+// The share of the motor's torque at its current limit it may hold the
+// wheels with (the controller's SteeringReach keeps the same margin).
+constexpr double kAuthorityShare = 0.85;
+// The emergency bounds of the smoothness tests (test_smoothness.cpp) bind
+// the ideal too: the torsion bar's deviation is the wheel's inertia times
+// the ideal's steering-wheel acceleration, and the lateral jerk.
+constexpr double kEmergencyBarNm = 1.0;
+constexpr double kEmergencyJerkMps3 = 10.0;
 constexpr double kGravityMps2 = 9.80665;
 // Settled: over the last kSettledWindowS of the run every wheel is inside
 // the lane and the car moves across it at most this fast (the top of Euro
@@ -73,6 +83,7 @@ double IdealStopDistance(double v_mps, double a_mps2, double jerk_mps3, double m
 
 std::string EnvelopeCase::Describe() const {
   std::ostringstream ss;
+  ss.precision(9);  // enough to run the case again (LKSIM_ENVELOPE_CASE)
   ss << speed_kmh << " km/h, curve " << curve_accel_mps2 << " m/s^2, mu " << friction << ", push " << push_nm
      << " N m for " << push_s << " s";
   return ss.str();
@@ -136,20 +147,47 @@ double FairAllowance(const Scenario& sc, double release_s, double side) {
     worst_past_m = std::max(worst_past_m, past_line(view));
   }
   // Then an ideal system holds the road's curvature and adds the most it
-  // may ask at once against the outward speed: R79's 3 m/s^2, within the
-  // friction the curve leaves (the car's lateral acceleration at most
-  // kFrictionShare of mu g in all) and within the curvature the EPS can
-  // hold the wheels at (SteeringReach).
+  // may against the outward speed: R79's 3 m/s^2, within the friction the
+  // curve leaves (the car's lateral acceleration at most kFrictionShare of
+  // mu g in all) and within what the EPS's motor can hold
+  // (HoldableLateralAccel: steady cornering whose column torque, the tyres'
+  // moment and the centring spring, is within kAuthorityShare of the
+  // motor's torque at its current limit). It turns the steering wheel there
+  // as fast as the wheel's inertia on its torsion bar allows without
+  // ringing it (kEmergencyBarNm over the wheel's inertia) and the lateral
+  // jerk within kEmergencyJerkMps3 (the smoothness tests' emergency bounds,
+  // which the real system is held to), on a time-optimal move from where
+  // the free wheel is; the car's lateral acceleration follows the wheel at
+  // once through the steady-state gain (no yaw lag: the ideal's).
   const VehicleState& car = runner.state().vehicle;
   const double speed = std::hypot(car.vx_mps, car.vy_mps);
   const double curve_mps2 = speed * speed * view.cg.curvature_1pm;  // left +
   const double inward_curve = -side * curve_mps2;                    // the curve's own part on the stopping side
-  const double reach_mps2 = speed * speed * SteeringReach(p.vehicle, p.eps) /
-                            SteeringForCurvature(p.vehicle, LateralModelOf(p.vehicle), speed, 1.0);
+  const double reach_mps2 = HoldableLateralAccel(p.vehicle, p.eps, speed, p.friction, kAuthorityShare);
   const double stop_mps2 = std::min({kKillAccelMps2, kFrictionShare * p.friction * kGravityMps2 - inward_curve,
                                      reach_mps2 - inward_curve});
-  const double out_mps = side * view.lateral_speed_mps;
-  const double stop_m = out_mps > 0 ? out_mps * out_mps / (2 * std::max(stop_mps2, 0.1)) : 0.0;
+  const double vv = std::max(speed, 1.0);
+  const double per_accel = SteeringForCurvature(p.vehicle, LateralModelOf(p.vehicle), speed, 1.0) / (vv * vv);
+  const double wheel_accel = kEmergencyBarNm / p.eps.steering_wheel_inertia_kgm2;
+  // Outward +: the car's lateral acceleration relative to the road now, and
+  // the steering the ideal winds toward (stop_mps2 inward of the road's).
+  double out_mps = side * view.lateral_speed_mps;
+  double out_accel = side * (car.ay_lt_mps2 - curve_mps2);
+  const double goal_accel = -std::max(stop_mps2, 0.1);
+  double angle = 0, rate = side * runner.state().eps.lower_column_rate_radps;  // the move, from where the wheel is
+  const double gap0 = (goal_accel - out_accel) * per_accel;
+  double stop_m = 0;
+  constexpr double kStepS = 1e-3;
+  for (int k = 0; k < 100000 && out_mps > 0; ++k) {
+    const double gap = gap0 - angle;
+    const double want = std::copysign(std::sqrt(2 * wheel_accel * std::fabs(gap)), gap);
+    rate += std::clamp(want - rate, -wheel_accel * kStepS, wheel_accel * kStepS);
+    rate = std::clamp(rate, -kEmergencyJerkMps3 * per_accel, kEmergencyJerkMps3 * per_accel);
+    angle += rate * kStepS;
+    const double a = out_accel + angle / per_accel;
+    stop_m += out_mps * kStepS + 0.5 * a * kStepS * kStepS;
+    out_mps += a * kStepS;
+  }
   return std::max({0.0, worst_past_m, past_line(view) + stop_m}) + kNcapMarginM;
 }
 
@@ -164,6 +202,19 @@ EnvelopeResult RunEnvelopeCase(const EnvelopeCase& c) {
     r.finite = false;
     r.why = e.what();
     return r;
+  }
+  // LKSIM_ENVELOPE_TRACE=FILE writes the run's main signals there (for a
+  // look at one case: LKSIM_ENVELOPE_CASES=1 or LKSIM_ENVELOPE_CASE).
+  if (const char* trace = std::getenv("LKSIM_ENVELOPE_TRACE")) {
+    if (FILE* f = std::fopen(trace, "w")) {
+      std::fprintf(f, "time_s,mode,steering_wheel_angle_rad,target_angle_rad,min_edge_margin_m,lateral_offset_m,"
+                      "lateral_accel_mps2,torsion_bar_torque_nm,motor_current_a\n");
+      for (const Telemetry& t : rows)
+        std::fprintf(f, "%.3f,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", t.time_s, static_cast<int>(t.mode),
+                     t.eps.steering_wheel_angle_rad, t.target_steering_wheel_angle_rad, t.min_edge_margin_m,
+                     t.lateral_offset_m, t.forces.ay_mps2, t.torsion_bar_torque_nm, t.eps.motor_current_a);
+      std::fclose(f);
+    }
   }
   // The release: the last sample with the driver's torque on.
   size_t release = 0;

@@ -32,7 +32,7 @@ struct EnvelopeResult {
   Smoothness smoothness;         // of lane keeping after the release (smoothness.h)
   bool pass = false;
   std::string why;
-  // The same verdict against the fair bound (FairAllowance) in place of
+  // The same verdict against the fair bound (FairBoundOf) in place of
   // allowed_m: what an ideal system achieves, not this controller's latency.
   double fair_allowed_m = 0;
   bool fair_pass = false;
@@ -44,9 +44,10 @@ EnvelopeResult RunEnvelopeCase(const EnvelopeCase& c);
 // How far past the line an ideal system lets the car go after a release at
 // `release_s` toward `side` (+1 left): the free car (lane keeping off) runs
 // on for the hands-off hold plus a fixed 0.3 s; then the system holds the
-// road's curvature and adds R79's 3 m/s^2 (less if the friction the curve
-// leaves is less) against the outward speed; plus Euro NCAP's 0.3 m. It
-// does not grow with the controller's own latency.
+// road's curvature and adds R79's 3 m/s^2 (less where the friction the curve
+// leaves is less, or where the EPS's motor cannot hold the wheels further:
+// steering_authority.h) against the outward speed; plus Euro NCAP's 0.3 m.
+// It does not grow with the controller's own latency.
 double FairAllowance(const Scenario& sc, double release_s, double side);
 
 // How far a car moving out at v (its acceleration outward a) goes before an

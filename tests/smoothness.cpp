@@ -36,6 +36,8 @@ Smoothness SmoothnessOf(const Params& p, const std::vector<Telemetry>& rows, dou
     }
     if (std::fabs(accel[i]) > out.correction_accel_mps2)
       out.correction_accel_mps2 = std::fabs(accel[i]), out.accel_at_s = rows[i].time_s;
+    if (std::fabs(rows[i].forces.ay_mps2) > out.lateral_accel_mps2)
+      out.lateral_accel_mps2 = std::fabs(rows[i].forces.ay_mps2), out.lateral_accel_at_s = rows[i].time_s;
     // A jerk window inside lane keeping.
     if (i < static_cast<size_t>(half_jerk) || i + half_jerk >= n) continue;
     if (!lane_keep(i - half_jerk) || !lane_keep(i + half_jerk)) continue;

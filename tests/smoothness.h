@@ -8,6 +8,7 @@
 //                             average, (a(t + 0.25) - a(t - 0.25)) / 0.5, over
 //                             windows inside lane_keep; a = ay - v^2 kappa_road
 //   correction_accel_mps2     the largest |ay - v^2 kappa_road| in lane_keep
+//   lateral_accel_mps2        the largest |ay| in lane_keep
 // Samples before `from_s` are left out (a driver's own release ringing the
 // wheel is not lane keeping's).
 #include <vector>
@@ -20,6 +21,7 @@ struct Smoothness {
   double torsion_bar_deviation_nm = 0, torsion_bar_at_s = 0;
   double jerk_mps3 = 0, jerk_at_s = 0;
   double correction_accel_mps2 = 0, accel_at_s = 0;
+  double lateral_accel_mps2 = 0, lateral_accel_at_s = 0;
 };
 
 Smoothness SmoothnessOf(const Params& p, const std::vector<Telemetry>& rows, double from_s = 0);

@@ -55,7 +55,10 @@ TEST(Envelope, LaneKeepingRecoversFromAnyPushAndSettles) {
 // every case. LKSIM_ENVELOPE_CASE="km/h,curve m/s^2,mu,push N m,push s" runs
 // that one case alone (for a look at it).
 int FairPasses(const std::vector<std::string>& sets) {
-  std::mt19937_64 rng(20261221);
+  // LKSIM_ENVELOPE_SEED draws another 40 (a check that the controller was
+  // not fitted to these).
+  const char* seed = std::getenv("LKSIM_ENVELOPE_SEED");
+  std::mt19937_64 rng(seed ? std::strtoull(seed, nullptr, 10) : 20261221);
   auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
   std::vector<EnvelopeCase> cases;
   for (int k = 0; k < 40; ++k) {
@@ -79,17 +82,18 @@ int FairPasses(const std::vector<std::string>& sets) {
   return passed;
 }
 
-// The goal is 40 of 40 (issue 29). The shipped default meets 17, with
-// lks.shaped.recovery 28; these hold those counts (a change that loses one
-// fails here) until all 40 pass.
-constexpr int kFairPassesNow = 17, kFairPassesWithRecovery = 28;
+// 40 of 40 within the fair bound, with the shipped default (the recovery
+// on) and with it named; the comfort law alone, lks.shaped.recovery=false,
+// meets 30 (held there: a change that loses one fails).
+constexpr int kFairPassesWithoutRecovery = 30;
 TEST(Envelope, FortyPushesAgainstTheFairBound) {
   if (std::getenv("LKSIM_ENVELOPE_CASE")) GTEST_SKIP() << "one case asked for: FortyPushesWithRecovery runs it";
-  EXPECT_GE(FairPasses({}), kFairPassesNow);
+  EXPECT_EQ(FairPasses({}), 40);
+  EXPECT_GE(FairPasses({"lks.shaped.recovery=false"}), kFairPassesWithoutRecovery);
 }
 TEST(Envelope, FortyPushesWithRecovery) {
   const int passed = FairPasses({"lks.shaped.recovery=true"});
-  if (!std::getenv("LKSIM_ENVELOPE_CASE")) EXPECT_GE(passed, kFairPassesWithRecovery);
+  if (!std::getenv("LKSIM_ENVELOPE_CASE")) EXPECT_EQ(passed, 40);
 }
 
 // The issue's case: 94 km/h on R 410 m (mu 0.8), 3.4 N m for 0.8 s toward
@@ -98,8 +102,9 @@ TEST(Envelope, FortyPushesWithRecovery) {
 // within the bound, and into the lane to stay.
 TEST(Envelope, RecoveryBringsTheCarBackFromThePush) {
   EnvelopeCase c{94, 1.66, 0.8, -3.4, 0.8};
+  c.sets = {"lks.shaped.recovery=false"};
   const EnvelopeResult without = RunEnvelopeCase(c);
-  c.sets = {"lks.shaped.recovery=true"};
+  c.sets = {};
   const EnvelopeResult with = RunEnvelopeCase(c);
   EXPECT_GT(without.excursion_m, without.fair_allowed_m);
   EXPECT_TRUE(with.fair_pass) << with.fair_why;

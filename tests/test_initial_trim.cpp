@@ -100,7 +100,11 @@ TEST(InitialTrim, HandsOffRoundARingFromAnOpenDriveFile) {
     return worst;
   };
   EXPECT_GT(worst_margin(""), 0.5);
-  EXPECT_LT(worst_margin(" --set vehicle.initial_trim=straight"), 0.0);
+  // Started straight, the comfort law alone leaves the lane (the issue's
+  // 0.53 m); the recovery sees that coming and steers at the EPS's limits
+  // (measured 0.50 m inside at worst).
+  EXPECT_LT(worst_margin(" --set vehicle.initial_trim=straight --set lks.shaped.recovery=false"), 0.0);
+  EXPECT_GT(worst_margin(" --set vehicle.initial_trim=straight"), 0.0);
 }
 
 // Hands off through any curve the EPS can hold: on arcs 10 % wider than the

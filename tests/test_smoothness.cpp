@@ -17,6 +17,7 @@
 #include "run/ncap.h"
 #include "run/runner.h"
 #include "smoothness.h"
+#include "steering_authority.h"
 
 namespace lksim {
 namespace {
@@ -26,21 +27,36 @@ using test::Smoothness;
 constexpr double kBarDeviationNm = 0.5;
 constexpr double kJerkMps3 = 5.0;
 constexpr double kAccelMps2 = 3.0;
-// Recoveries from more than 0.3 m past the line (past Euro NCAP's LKA pass
-// line: an emergency the driver's push made, not a lane keeping
-// intervention) may turn the wheel harder: the torsion bar then carries the
-// wheel's inertia, up to 0.82 N m measured, and at the tyres' limit the
-// lateral jerk reached 8.4 m/s^3 (124 km/h, mu 0.61). Their bounds: 1.0 N m
-// and 10 m/s^3 (docs/model.md, "Smooth intervention").
+// Emergencies (Smoothness.EnvelopeSeededCases: a wheel more than 0.3 m past
+// the line, or a departure the comfort law alone let go that far) are the
+// issue's "authority that grows with the danger": they may turn the wheel
+// harder, the torsion bar then carrying the wheel's inertia (the recovery's
+// 18 rad/s^2 on the 0.044 kg m^2 wheel is 0.79 N m; 1.0 N m is 22.7
+// rad/s^2), the jerk may reach 10 m/s^3, and a recovery may use the tyres
+// up to kRecoveryGripShare of the car's own steady lateral-acceleration
+// limit (steering_authority.h; the compact car's 8.25 m/s^2 at mu 1) in
+// place of R79's 3 m/s^2: "what the tyres allow, with a margin".
 constexpr double kEmergencyExcursionM = 0.3;
 constexpr double kEmergencyBarDeviationNm = 1.0;
 constexpr double kEmergencyJerkMps3 = 10.0;
+constexpr double kRecoveryGripShare = 0.95;
 
-void ExpectSmooth(const Smoothness& s, const std::string& what, bool emergency = false) {
+// Which bounds: a comfort intervention's; an emergency's under the comfort
+// law (Euro NCAP's targets, or the recovery off: the wheel's and the jerk's
+// looser, R79's 3 m/s^2 kept); a recovery's (those, and the tyres' share in
+// place of R79's 3 m/s^2).
+enum class Bounds { kComfort, kEmergency, kRecovery };
+
+void ExpectSmooth(const Smoothness& s, const std::string& what, Bounds bounds = Bounds::kComfort,
+                  double grip_mps2 = 0) {
+  const bool emergency = bounds != Bounds::kComfort;
   EXPECT_LE(s.torsion_bar_deviation_nm, emergency ? kEmergencyBarDeviationNm : kBarDeviationNm)
       << what << " at t=" << s.torsion_bar_at_s;
   EXPECT_LE(s.jerk_mps3, emergency ? kEmergencyJerkMps3 : kJerkMps3) << what << " at t=" << s.jerk_at_s;
-  EXPECT_LE(s.correction_accel_mps2, kAccelMps2) << what << " at t=" << s.accel_at_s;
+  if (bounds == Bounds::kRecovery)
+    EXPECT_LE(s.lateral_accel_mps2, kRecoveryGripShare * grip_mps2) << what << " at t=" << s.lateral_accel_at_s;
+  else
+    EXPECT_LE(s.correction_accel_mps2, kAccelMps2) << what << " at t=" << s.accel_at_s;
 }
 
 // The paper's cases, and the metric against the ringing the issue found:
@@ -60,21 +76,30 @@ TEST(Smoothness, PaperCases) {
   }
 }
 
-TEST(Smoothness, EnvelopeSeededCases) {
-  std::vector<test::EnvelopeCase> cases;
+// The envelope's 150 seeded pushes with `sets`, each judged as an
+// intervention or an emergency by `emergency`; returns how many were
+// emergencies.
+template <typename Emergency>
+int ExpectSmoothEnvelope(const std::vector<std::string>& sets, Bounds emergency_bounds, Emergency emergency_of) {
   const char* env = std::getenv("LKSIM_ENVELOPE_CASES");
   const int count = env ? std::atoi(env) : 150;
-  std::mt19937_64 rng(20261214);  // the envelope test's seed and draws
+  const char* seed = std::getenv("LKSIM_ENVELOPE_SEED");  // another draw (see test_envelope.cpp)
+  std::mt19937_64 rng(seed ? std::strtoull(seed, nullptr, 10) : 20261214);  // the envelope test's seed and draws
   auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
-  for (int k = 0; k < count; ++k)
-    cases.push_back({u(10, 130), k % 3 == 0 ? 0.0 : u(-3, 3), u(0.6, 1.0), u(-3.5, 3.5), u(0.1, 1.5)});
   Smoothness worst[2];  // interventions, emergencies
   int emergencies = 0;
-  for (const test::EnvelopeCase& c : cases) {
+  const Scenario base = LoadScenario("paper_case1_straight");  // the envelope's car
+  for (int k = 0; k < count; ++k) {
+    test::EnvelopeCase c{u(10, 130), k % 3 == 0 ? 0.0 : u(-3, 3), u(0.6, 1.0), u(-3.5, 3.5), u(0.1, 1.5), sets};
     const test::EnvelopeResult r = test::RunEnvelopeCase(c);
-    const bool emergency = r.excursion_m > kEmergencyExcursionM;
+    EXPECT_TRUE(r.finite) << c.Describe();
+    const bool emergency = emergency_of(c, r);
     emergencies += emergency;
-    ExpectSmooth(r.smoothness, c.Describe() + ", excursion " + std::to_string(r.excursion_m) + " m", emergency);
+    // The car's own steady limit at this speed and friction (the motor
+    // unbounded: the tyres' and the lock's).
+    const double grip = HoldableLateralAccel(base.params.vehicle, base.params.eps, c.speed_kmh / 3.6, c.friction, 1e6);
+    ExpectSmooth(r.smoothness, c.Describe() + ", excursion " + std::to_string(r.excursion_m) + " m",
+                 emergency ? emergency_bounds : Bounds::kComfort, grip);
     Smoothness& w = worst[emergency];
     w.torsion_bar_deviation_nm = std::max(w.torsion_bar_deviation_nm, r.smoothness.torsion_bar_deviation_nm);
     w.jerk_mps3 = std::max(w.jerk_mps3, r.smoothness.jerk_mps3);
@@ -82,37 +107,35 @@ TEST(Smoothness, EnvelopeSeededCases) {
   }
   // Most of the envelope's pushes take the car past the line: the looser
   // bounds must not be what all of it meets.
-  EXPECT_GT(static_cast<int>(cases.size()) - emergencies, 10);
+  EXPECT_GT(count - emergencies, 10);
   for (int k = 0; k < 2; ++k)
-    std::printf("%s: worst bar %.3f N m, jerk %.2f m/s^3, accel %.2f m/s^2\n", k ? "emergencies" : "interventions",
+    std::printf("%s: worst bar %.3f N m, jerk %.2f m/s^3, correction %.2f m/s^2\n", k ? "emergencies" : "interventions",
                 worst[k].torsion_bar_deviation_nm, worst[k].jerk_mps3, worst[k].correction_accel_mps2);
-  std::printf("%d of %zu cases were emergencies\n", emergencies, cases.size());
+  std::printf("%d of %d cases were emergencies\n", emergencies, count);
+  return emergencies;
 }
 
-// With lks.shaped.recovery the interventions that stay within 0.3 m of the
-// line (comfort: the recovery never takes over) keep the comfort bounds.
-// What a recovery itself does to the bar is measured, not bounded yet
-// (docs/model.md, "Recovery": up to 2.8 N m where the motor stalls against
-// the tyres on tight curves).
-TEST(Smoothness, EnvelopeWithRecoveryKeepsComfortInterventions) {
-  std::mt19937_64 rng(20261214);  // the envelope test's seed and draws
-  auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
-  int comfort = 0;
-  Smoothness worst;
-  for (int k = 0; k < 150; ++k) {
-    test::EnvelopeCase c{u(10, 130), k % 3 == 0 ? 0.0 : u(-3, 3), u(0.6, 1.0), u(-3.5, 3.5), u(0.1, 1.5)};
-    c.sets = {"lks.shaped.recovery=true"};
-    const test::EnvelopeResult r = test::RunEnvelopeCase(c);
-    EXPECT_TRUE(r.finite) << c.Describe();
-    if (r.excursion_m > kEmergencyExcursionM) {
-      worst.torsion_bar_deviation_nm = std::max(worst.torsion_bar_deviation_nm, r.smoothness.torsion_bar_deviation_nm);
-      continue;
-    }
-    ++comfort;
-    ExpectSmooth(r.smoothness, c.Describe() + ", excursion " + std::to_string(r.excursion_m) + " m");
-  }
-  EXPECT_GT(comfort, 10);
-  std::printf("%d comfort interventions; recoveries' worst bar %.3f N m\n", comfort, worst.torsion_bar_deviation_nm);
+// An emergency: the car ends more than 0.3 m past the line, or the comfort
+// law alone (lks.shaped.recovery=false: the driveability limits) lets it go
+// that far in the same push; the issue's "the time to reach the edge is
+// shorter than what the comfort limits can stop".
+TEST(Smoothness, EnvelopeSeededCases) {
+  ExpectSmoothEnvelope({}, Bounds::kRecovery, [](const test::EnvelopeCase& c, const test::EnvelopeResult& r) {
+    if (r.excursion_m > kEmergencyExcursionM) return true;
+    test::EnvelopeCase comfort = c;
+    comfort.sets.push_back("lks.shaped.recovery=false");
+    return test::RunEnvelopeCase(comfort).excursion_m > kEmergencyExcursionM;
+  });
+}
+
+// The comfort law alone (lks.shaped.recovery=false) keeps the comfort
+// bounds wherever the car ends within 0.3 m of the line, and R79's 3 m/s^2
+// beyond (as before the recovery was on by default).
+TEST(Smoothness, ComfortLawAloneKeepsItsBounds) {
+  ExpectSmoothEnvelope({"lks.shaped.recovery=false"}, Bounds::kEmergency,
+                       [](const test::EnvelopeCase&, const test::EnvelopeResult& r) {
+    return r.excursion_m > kEmergencyExcursionM;
+  });
 }
 
 TEST(Smoothness, NcapGrids) {
@@ -132,7 +155,8 @@ TEST(Smoothness, NcapGrids) {
       // rise at once (shaped_controller.cpp, "collision"). The protocol
       // judges driveability in the road-edge tests (LDC 3.1.1.3), which keep
       // the comfort bound.
-      ExpectSmooth(s, std::string(protocol) + " " + NcapTestName(t), !t.target.type.empty());
+      ExpectSmooth(s, std::string(protocol) + " " + NcapTestName(t),
+                   t.target.type.empty() ? Bounds::kComfort : Bounds::kEmergency);
       worst.torsion_bar_deviation_nm = std::max(worst.torsion_bar_deviation_nm, s.torsion_bar_deviation_nm);
       worst.jerk_mps3 = std::max(worst.jerk_mps3, s.jerk_mps3);
       worst.correction_accel_mps2 = std::max(worst.correction_accel_mps2, s.correction_accel_mps2);

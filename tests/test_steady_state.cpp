@@ -9,6 +9,7 @@
 #include "control/speed_control.h"
 #include "eps/eps_model.h"
 #include "io/scenario_loader.h"
+#include "steering_authority.h"
 #include "test_helpers.h"
 #include "vehicle/steady_state.h"
 
@@ -136,6 +137,10 @@ TEST(SteadyCornering, HandsOffAuthorityRadius) {
       (ok && torque <= available ? lo : hi) = mid;
     }
     const double radius = 1 / lo;
+    // The library's own search (steering_authority.h), which the envelope's
+    // fair bound uses, finds the same curve to its bisection's 1e-4.
+    EXPECT_NEAR(HoldableLateralAccel(v, e, speed, 1.0, 0.85), speed * speed / radius, 2e-4 * speed * speed / radius)
+        << kmh;
     bool ok = false;
     needed(speed, 1.01 * lo, &ok);  // just tighter: the tyres give out, or the motor
     std::printf("%5.0f km/h: hands-off lane keeping holds curves down to R %.1f m (%.2f m/s^2), set by %s\n", kmh,

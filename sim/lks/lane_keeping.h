@@ -78,6 +78,7 @@ struct LaneView {
   bool left_occupied = false;       // the lane beyond the left boundary is occupied (emergency lane keeping)
   bool right_occupied = false;
   double tlc_s = 0;
+  double friction = 1.0;            // the road's mu as the brakes' controller estimates it (here: the road's own)
 };
 
 // The view's model and schedule for `speed_mps` (the rest is the caller's).

@@ -39,9 +39,10 @@ struct ShapedParams {
   double jerk_filter_s = 0.1;       // the correction's jerk is smoothed with at least this time constant...
   double max_wheel_accel_radps2 = 12.0;  // ...and so that a step of the jerk turns the wheel with no more
                                          // angular acceleration than this (0.53 N m on a 0.044 kg m^2 wheel)
-  bool recovery = false;             // past the line by 0.3 m: the preview law's departure kill at the EPS's limits
-  double recovery_wheel_accel_radps2 = 22.0;  // ...its target accelerating the wheel at most this much
-                                             // (1.0 N m on the 0.044 kg m^2 wheel)
+  bool recovery = true;              // past the line by 0.3 m, or beyond what comfort stops: the preview law's kill at the EPS's limits
+  double recovery_wheel_accel_radps2 = 18.0;  // ...its target accelerating the wheel at most this much
+                                             // (0.79 N m on the 0.044 kg m^2 wheel)
+  double collision_wheel_accel_radps2 = 22.0;  // a collision emergency's jerk filter turns the wheel at this
   double torsion_damping_s = 0.039; // active damping: motor torque = this x d(torsion-bar torque)/dt
                                     // (derived from the EPS at load, DeriveTorsionDamping)
 };

@@ -11,7 +11,11 @@
 namespace lksim {
 namespace {
 
-constexpr double kIntegralReachM = 0.5;  // the lateral integral runs within this of the lane
+constexpr double kIntegralReachM = 0.5;
+// Outside the lane (a recovery), the return may be faster by the speed from
+// which a quarter of the limit stops the car over the distance still
+// outside, v^2 = 2 (a / 4) d (ReturnSpeedCap keeps the lane's own room).
+constexpr double kOutsideShare = 0.5;  // the lateral integral runs within this of the lane
 
 // Guo's PD as a lateral acceleration: kappa_guo - kappa_road = -(2/T^2) e - (2/T) e'
 // in the small-angle limit, so its crossover is x / T (PreviewTime).
@@ -67,7 +71,7 @@ void UpdateDepartureKill(const LksParams& p, const LaneView& view, double dt, Pr
 }
 
 double LaneKeepingCommand(const LksParams& p, const VehicleParams& v, const Road& road, const VehicleState& s,
-                          double station_m, const LaneView& view, const PreviewPidState& lk) {
+                          double station_m, const LaneView& view, const PreviewPidState& lk, double outside_m) {
   const double speed = view.speed_mps;
   const PreviewParams pp{v.steering_ratio, v.wheelbase_m(), view.preview_time_s, p.min_preview_distance_m};
   // Guo's angle is i L kappa: its curvature; the correction beyond the road's
@@ -85,7 +89,10 @@ double LaneKeepingCommand(const LksParams& p, const VehicleParams& v, const Road
     // which max_lateral_accel_mps2 / 2 stops the car within the lane.
     const double to_centre = view.lateral_offset_m > 0 ? -1.0 : 1.0;
     const double inward = to_centre * view.lateral_speed_mps;
-    const double cap = (2 / t) * (ReturnSpeedCap(p, v, road, station_m) - inward);
+    const double speed_cap = outside_m > 0 ? std::hypot(ReturnSpeedCap(p, v, road, station_m),
+                                                         std::sqrt(kOutsideShare * p.max_lateral_accel_mps2 * outside_m))
+                                           : ReturnSpeedCap(p, v, road, station_m);
+    const double cap = (2 / t) * (speed_cap - inward);
     if (to_centre * correction > cap) correction = to_centre * cap;
     correction = std::clamp(correction, -limit, limit);
   }

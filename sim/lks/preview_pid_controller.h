@@ -50,8 +50,10 @@ void UpdateDepartureKill(const LksParams& p, const LaneView& view, double dt_s, 
 // Items 1 and 3: the column angle lane keeping asks for now, rad. In the kill
 // the correction is the whole max_lateral_accel_mps2 back toward the lane;
 // otherwise the preview's PD plus the integral action, its return speed capped.
+// outside_m: how far the car still is outside the lane (a recovery): the
+// return may be faster by what that distance gives to slow down in.
 double LaneKeepingCommand(const LksParams& p, const VehicleParams& v, const Road& road, const VehicleState& s,
-                          double station_m, const LaneView& view, const PreviewPidState& lk);
+                          double station_m, const LaneView& view, const PreviewPidState& lk, double outside_m = 0);
 
 // Advances the lateral integral action by one tick (in lane_keep only).
 void IntegrateLateralError(const LksParams& p, const LaneView& view, double dt_s, PreviewPidState& lk);

@@ -52,14 +52,36 @@ constexpr double kDegToRad = 3.14159265358979323846 / 180;
 // A recovery's S-curve: the rise of the wheel's angular acceleration (the
 // torsion mode's period is 0.11 s), the final approach (|gap| / this: the
 // time-optimal rule's gain grows without bound at the end), the target's
-// rate as a share of max_target_rate_radps, and how far it may lead the
-// column: by rate beyond kRecoveryLeadRad, held beyond kRecoveryHoldRad
-// (set while tuning against the envelope's ringing; docs/model.md).
+// rate as a share of max_target_rate_radps, and how far it may run ahead of
+// a stalled column (set while tuning against the envelope's ringing;
+// docs/model.md).
 constexpr double kWheelAccelRiseS = 0.08;
 constexpr double kRecoverySettleS = 0.05;
 constexpr double kRecoveryRateShare = 0.5;
-constexpr double kRecoveryLeadRad = 0.05;
 constexpr double kRecoveryHoldRad = 0.15;
+// A recovery's limits beyond the S-curve's (docs/model.md, "Recovery"):
+// - the kill's: the car's whole lateral acceleration within this share of
+//   mu g (the fair bound's ideal uses the same), never less than the least;
+constexpr double kRecoveryFrictionShare = 0.8;
+constexpr double kRecoveryLeastAccelMps2 = 0.5;
+constexpr double kGravityMps2 = 9.80665;
+// - the target turning the car's lateral acceleration no faster than this
+//   (the emergency jerk the smoothness tests allow is 10 m/s^3 as a 0.5 s
+//   mean; set against the envelope);
+constexpr double kRecoveryJerkMps3 = 12.0;
+// - the kill's trim learning only while the wheel turns slower than this;
+constexpr double kTrimFrozenAboveRadps = 1.0;
+// - full authority once the comfort law would end this far beyond its
+//   kRecoveryPastM; less beyond, the wheel's acceleration nearer the
+//   comfort law's max_wheel_accel_radps2 (RecoveryWheelAccel).
+constexpr double kFullAuthorityBeyondM = 1.0;
+
+// The wheel's angular-acceleration limit at a recovery's share of its
+// authority: from the comfort law's to recovery_wheel_accel_radps2.
+double RecoveryWheelAccel(const ShapedParams& sp, double share) {
+  const double comfort = sp.max_wheel_accel_radps2;
+  return std::max(comfort + share * (sp.recovery_wheel_accel_radps2 - comfort), 1e-6);
+}
 
 double Sign(double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; }
 
@@ -250,36 +272,84 @@ double DeriveTorsionDamping(const EpsParams& e, const PidGains& g, double period
 
 namespace {
 
+// The voltages that keep the motor's current within its limit at the
+// column's present rate (|U - KE Gm w| <= R I_max). Clamping the PI there,
+// not at the supply, stops its integral winding up while the motor stalls
+// at its current limit against the tyres' moment; released from the stall
+// the wound-up voltage would drop the current at once and jolt the wheel on
+// its torsion bar.
+struct VoltageRange {
+  double lo, hi;
+};
+VoltageRange CurrentLimitedVoltage(const EpsParams& e, double limit_v, double column_rate_radps) {
+  const double emf = e.motor_back_emf_vspradps * e.worm_gear_ratio * column_rate_radps;
+  const double span = e.motor_resistance_ohm * e.current_limit_a;
+  const double lo = std::max(-limit_v, emf - span), hi = std::min(limit_v, emf + span);
+  if (lo > hi) return {std::clamp(emf, -limit_v, limit_v), std::clamp(emf, -limit_v, limit_v)};
+  return {lo, hi};
+}
+
 // One tick of a recovery: the preview law's command (its departure kill and
 // its PD on the preview), held within what the motor can hold against the
 // centring stiffness, reached by the column's target on an S-curve: the
-// wheel's angular acceleration within recovery_wheel_accel_radps2, and
-// itself changing from 0 to that within kWheelAccelRiseS (a step of it
-// would ring the wheel on its torsion bar, whose mode has a period of
-// 0.11 s); the move brakes early by what that rise costs, w^2 / (2 A) +
-// w T / 2 = |gap|. The column then follows as in the shaped law (PI,
-// rate feed-forward, active damping of the torsion mode).
-double RecoveryVoltage(const LateralPlant& plant, ShapedState& s, const LateralInputs& in) {
-  const LksParams& p = plant.lks;
+// wheel's angular acceleration within the recovery's share of
+// recovery_wheel_accel_radps2 (RecoveryWheelAccel), and itself changing
+// from 0 to that within kWheelAccelRiseS (a step of it would ring the wheel
+// on its torsion bar, whose mode has a period of 0.11 s); the move brakes
+// early by what that rise costs, w^2 / (2 A) + w T / 2 = |gap|. The column
+// then follows as in the shaped law (PI, rate feed-forward, active damping
+// of the torsion mode), the PI within the motor's current limit.
+double RecoveryVoltage(const LateralPlant& shipped, ShapedState& s, const LateralInputs& in) {
+  // The kill's lateral acceleration: R79's max_lateral_accel_mps2, within
+  // what the tyres leave on this curve (kRecoveryFrictionShare of mu g in
+  // all, mu the brakes' estimate).
+  LksParams p = shipped.lks;
+  const double road_mps2 = in.lane.speed_mps * in.lane.speed_mps * std::fabs(in.lane.road_curvature_1pm);
+  const double total_limit = kRecoveryFrictionShare * in.lane.friction * kGravityMps2;
+  p.max_lateral_accel_mps2 = std::clamp(total_limit - road_mps2,
+                                        kRecoveryLeastAccelMps2, shipped.lks.max_lateral_accel_mps2);
+  const LateralPlant plant{p, shipped.vehicle, shipped.eps, shipped.road};
   const double dt = in.dt_s;
-  UpdateDepartureKill(p, in.lane, dt, s.recovery);
+  if ((s.recovery_side > 0 ? in.lane.left_margin_m : in.lane.right_margin_m) < -kRecoveryPastM) s.recovery_share = 1;
+  const double accel = RecoveryWheelAccel(p.shaped, s.recovery_share);
+  // The kill tapers to a P on the lateral speed with the loop's lag as its
+  // time constant (preview_pid_controller.cpp). Here the lag includes the
+  // column's: the S-curve that unwinds the kill's correction (the steering
+  // for max_lateral_accel_mps2) at the wheel's acceleration limit takes
+  // 2 sqrt(angle / A), and delays the steering by half that on average.
+  // With the car's lag alone the kill let go too late and sent the car
+  // across the lane (docs/model.md, "Recovery").
+  LateralInputs view = in;
+  const double vv = std::max(in.lane.speed_mps, kMinControlSpeedMps);
+  const double per_accel = SteeringPerCurvature(plant, in.lane) / (vv * vv);
+  view.lane.loop_lag_s += std::sqrt(per_accel * p.max_lateral_accel_mps2 / accel);
+  // The kill's trim learns the steady-state model's error from the
+  // accelerometer; while the wheel still turns fast the shortfall is the
+  // car's lag, not the model's (learnt then, it overshot the tyres' share).
+  const double kill_side = s.recovery.kill_side, kill_trim = s.recovery.kill_trim_mps2;
+  UpdateDepartureKill(p, view.lane, dt, s.recovery);
+  if (s.recovery.kill_side == kill_side && std::fabs(s.target_rate_radps) > kTrimFrozenAboveRadps)
+    s.recovery.kill_trim_mps2 = kill_trim;
+  // Only against the boundary the car is being brought back from: crossing
+  // the lane on the way back is the shaped law's to stop, within comfort.
+  if (s.recovery.kill_side != 0 && s.recovery.kill_side != s.recovery_side)
+    s.recovery.kill_side = 0, s.recovery.kill_trim_mps2 = 0;
   IntegrateLateralError(p, in.lane, dt, s.recovery);
-  const double command = std::clamp(Command(plant, s.recovery, in), -Lock(plant), Lock(plant));
-  const double accel = std::max(p.shaped.recovery_wheel_accel_radps2, 1e-6);
+  // The kill at the tyres' share; the return (the preview's PD) at R79's
+  // limit as in the lane, faster while the car is still far outside
+  // (LaneKeepingCommand's outside_m).
+  const double outside_m = std::max(0.0, -(s.recovery_side > 0 ? in.lane.left_margin_m : in.lane.right_margin_m));
+  const LateralPlant& law = s.recovery.kill_side != 0 ? plant : shipped;
+  const double command = std::clamp(LaneKeepingCommand(law.lks, law.vehicle, law.road, view.vehicle, view.station_m,
+                                                       view.lane, s.recovery, outside_m),
+                                    -Lock(plant), Lock(plant));
   const double gap = command - s.target_angle_rad;
   const double rise = kWheelAccelRiseS;
   const double braking = accel * (std::sqrt(0.25 * rise * rise + 2 * std::fabs(gap) / accel) - 0.5 * rise);
-  const double rate_cap = kRecoveryRateShare * p.max_target_rate_radps;
-  double wanted_rate = Sign(gap) * std::min({braking, std::fabs(gap) / kRecoverySettleS, rate_cap});
-  // Never more than kRecoveryLeadRad ahead of the column: where the motor
-  // falls short of the command (the tyres' aligning torque, its speed), the
-  // target would run away from the column, and the column jump when it came
-  // back. The target's rate then comes down toward the column's, within the
-  // same S-curve.
-  const double angle = in.eps.lower_column_angle_rad, lead = s.target_angle_rad - angle;
-  const double column_rate = in.eps.lower_column_rate_radps;
-  if (lead > 0) wanted_rate = std::min(wanted_rate, column_rate + (kRecoveryLeadRad - lead) / kRecoverySettleS);
-  if (lead < 0) wanted_rate = std::max(wanted_rate, column_rate - (kRecoveryLeadRad + lead) / kRecoverySettleS);
+  // The target's rate: a share of max_target_rate_radps, and no faster than
+  // turns the car's lateral acceleration at kRecoveryJerkMps3.
+  const double rate_cap = std::min(kRecoveryRateShare * p.max_target_rate_radps, kRecoveryJerkMps3 * per_accel);
+  const double wanted_rate = Sign(gap) * std::min({braking, std::fabs(gap) / kRecoverySettleS, rate_cap});
   const double wanted_accel = std::clamp((wanted_rate - s.target_rate_radps) / kRecoverySettleS, -accel, accel);
   s.target_accel_radps2 += std::clamp(wanted_accel - s.target_accel_radps2, -accel * dt / rise, accel * dt / rise);
   s.target_rate_radps += s.target_accel_radps2 * dt;
@@ -287,13 +357,15 @@ double RecoveryVoltage(const LateralPlant& plant, ShapedState& s, const LateralI
   // Where the column stalls (the motor at its current limit against the
   // tyres' aligning torque) the S-curve cannot stop in time: there the
   // target is held kRecoveryHoldRad ahead of the column, at its rate.
+  const double angle = in.eps.lower_column_angle_rad, column_rate = in.eps.lower_column_rate_radps;
   if (std::fabs(s.target_angle_rad - angle) > kRecoveryHoldRad) {
     s.target_angle_rad = angle + std::copysign(kRecoveryHoldRad, s.target_angle_rad - angle);
     s.target_rate_radps = column_rate;
     s.target_accel_radps2 = 0;
   }
-  const double limit = std::min(p.max_voltage_v, plant.eps.supply_voltage_v);
-  return UpdateClampedPi({p.pid.kp, p.pid.ki}, s.target_angle_rad - angle, dt, -limit, limit,
+  const VoltageRange range =
+      CurrentLimitedVoltage(plant.eps, std::min(p.max_voltage_v, plant.eps.supply_voltage_v), column_rate);
+  return UpdateClampedPi({p.pid.kp, p.pid.ki}, s.target_angle_rad - angle, dt, range.lo, range.hi,
                          s.angle_integral_rad_s, FeedForward(plant, in, s.target_rate_radps));
 }
 
@@ -380,14 +452,14 @@ double Voltage(const LateralPlant& plant, ShapedState& s, const LateralInputs& i
   const double lag = lane.loop_lag_s, preview = lane.preview_time_s;
   // In a collision emergency (s.collision, below: toward an occupied lane)
   // the filter moves to the one that turns the wheel at
-  // recovery_wheel_accel_radps2 over kCollisionBlendS (a step in its time
+  // collision_wheel_accel_radps2 over kCollisionBlendS (a step in its time
   // constant would be a step in the steering's rate), and back after.
   const double blend_step = dt / kCollisionBlendS;
   s.collision_share += std::clamp((s.collision ? 1.0 : 0.0) - s.collision_share, -blend_step, blend_step);
   const double comfort_s = JerkFilterTime(plant, lane, sp.max_wheel_accel_radps2);
   s.jerk_filter_s = comfort_s;
   if (s.collision_share > 0)
-    s.jerk_filter_s += s.collision_share * (JerkFilterTime(plant, lane, sp.recovery_wheel_accel_radps2) - comfort_s);
+    s.jerk_filter_s += s.collision_share * (JerkFilterTime(plant, lane, sp.collision_wheel_accel_radps2) - comfort_s);
 
   // Which boundary: the one the car moves toward, or, once the wheels went
   // out, the one it is coming back from until it is return_margin_m inside.
@@ -430,12 +502,33 @@ double Voltage(const LateralPlant& plant, ShapedState& s, const LateralInputs& i
   const bool emergency =
       out > 0 && !NeedToStop(sp, out, s.side * s.shaped_accel_mps2, margin + tolerance - out * latency).room_suffices;
   // A recovery (lks.shaped.recovery): once a wheel is kRecoveryPastM past
-  // the line or the road edge, the preview law's departure kill steers,
-  // within the EPS's limits rather than the driveability ones
-  // (RecoveryVoltage), entered bumplessly.
+  // the line or the road edge, or the comfort limits (the whole room at
+  // max_jerk_mps3, after the loop's latency) cannot stop the car within
+  // kRecoveryPastM of it, the preview law's departure kill steers, within
+  // the EPS's limits rather than the driveability ones (RecoveryVoltage),
+  // entered bumplessly.
   const bool toward_occupied = s.side > 0 ? lane.left_occupied : lane.right_occupied;
-  if (p.shaped.recovery && !toward_occupied && margin < -kRecoveryPastM) {
+  // Beyond comfort: the comfort law at its hardest (the jerk rising at
+  // max_onset_jerk_mps3 at once, the whole room) cannot stop the lateral
+  // speed the car has now within kRecoveryPastM of the boundary. How far
+  // beyond (a triangular stop covers v sqrt(v / J)) sets the recovery's
+  // share of its authority, full from kFullAuthorityBeyondM.
+  const double now_out = std::max(0.0, s.side * lane.lateral_speed_mps);
+  const double now_accel = s.side * (lane.lateral_accel_mps2 - lane.speed_mps * lane.speed_mps * lane.road_curvature_1pm);
+  ShapedParams hardest = sp;
+  hardest.max_jerk_mps3 = sp.max_onset_jerk_mps3;
+  const double room = margin + kRecoveryPastM;
+  const bool beyond_comfort = now_out > 0 && !NeedToStop(hardest, now_out, now_accel, room).room_suffices;
+  const double beyond_m = [&] {
+    const double jerk = hardest.max_jerk_mps3, toward = std::max(0.0, s.side * s.shaped_accel_mps2);
+    const double v = out + toward * toward / (2 * jerk);
+    return out * latency + v * std::sqrt(v / jerk) - room;
+  }();
+  const double share = margin < -kRecoveryPastM ? 1.0 : std::clamp(beyond_m / kFullAuthorityBeyondM, 0.0, 1.0);
+  if (p.shaped.recovery && !toward_occupied && (margin < -kRecoveryPastM || beyond_comfort)) {
+    s.recovery_share = share;
     s.recovering = true;
+    s.recovery_side = s.side;
     Begin(plant, s.recovery, in);
     s.target_accel_radps2 = 0;
     return RecoveryVoltage(plant, s, in);

@@ -31,11 +31,13 @@
 //    preview_pid's derived gains), plus active damping of the steering
 //    wheel's torsion mode: the motor adds torsion_damping_s times the
 //    torsion bar's rate of twist, K (w_s - w_d), from the EPS's angle sensors.
-// 6. Recovery (lks.shaped.recovery, off by default): a wheel 0.3 m past the
-//    line or the road edge hands the column to the preview law's departure
-//    kill (preview_pid_controller.h), on an S-curve within
-//    recovery_wheel_accel_radps2, until the car is back inside and the
-//    target at rest; then the shaped law starts again from the column.
+// 6. Recovery (lks.shaped.recovery, on by default): a wheel 0.3 m past the
+//    line or the road edge, or a departure the comfort limits cannot stop
+//    within 0.3 m of it, hands the column to the preview law's departure
+//    kill (preview_pid_controller.h) against that boundary, on an S-curve
+//    within recovery_wheel_accel_radps2 and the motor's current limit,
+//    until the car is back inside and the target at rest; then the shaped
+//    law starts again from the column.
 // It lets go once the car is parallel inside the lane (and, centring, near
 // its centre) where the lane does not curve away (MayRelease).
 #include <array>
@@ -73,6 +75,9 @@ struct ShapedState {
   bool collision = false;            // an emergency toward an occupied lane: until the outward motion stops
   bool recovering = false;           // a recovery under way: the preview law drives (shaped_controller.cpp)
   PreviewPidState recovery;          // its state
+  double recovery_side = 0;          // the boundary it brings the car back from (+1 left)
+  double recovery_share = 0;
+  double kill_blend = 0, kill_blend_side = 0;  // DEBUG blend         // its authority, 0 (the comfort wheel acceleration) to 1 (the recovery's)
 };
 
 // The gain of the active damping (motor torque per torsion-bar torque rate,

@@ -309,12 +309,17 @@ std::vector<ParamSpec> Build() {
        .doc = "...and so that no step of the jerk turns the steering wheel with more angular acceleration than this",
        FIELD(lks.shaped.max_wheel_accel_radps2)},
       {.path = "lks.shaped.recovery", .type = ParamType::kBool, .range = kBool,
-       .doc = "once a wheel is 0.3 m past the line or the road edge (not toward an occupied lane), the preview law's "
-              "departure kill steers back at the EPS's limits, then hands back (docs/model.md, \"Recovery\")",
+       .doc = "once a wheel is 0.3 m past the line or the road edge, or the comfort limits cannot stop the car "
+              "within 0.3 m of it (not toward an occupied lane), the preview law's departure kill steers back at "
+              "the EPS's limits, then hands back (docs/model.md, \"Recovery\")",
        FLAG(lks.shaped.recovery)},
       {.path = "lks.shaped.recovery_wheel_accel_radps2", .unit = "rad/s^2", .range = AboveUpTo(0, 1000),
        .doc = "a recovery turns the wheel with no more angular acceleration than this",
        FIELD(lks.shaped.recovery_wheel_accel_radps2)},
+      {.path = "lks.shaped.collision_wheel_accel_radps2", .unit = "rad/s^2", .range = AboveUpTo(0, 1000),
+       .doc = "toward an occupied lane the jerk filter moves to the one that turns the wheel at this (docs/model.md, "
+              "item 4b)",
+       FIELD(lks.shaped.collision_wheel_accel_radps2)},
       {.path = "lks.shaped.torsion_damping_s", .unit = "s", .range = Closed(0, 1),
        .default_note = "derived from the EPS (0.039 for the shipped one)",
        .doc = "active damping of the steering wheel's torsion mode: motor torque per torsion-bar torque rate",
