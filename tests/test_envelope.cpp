@@ -15,6 +15,7 @@
 #include "run/ncap.h"
 #include "run/runner.h"
 #include "sensing.h"
+#include "smoothness.h"
 
 namespace lksim {
 namespace {
@@ -109,6 +110,33 @@ TEST(Envelope, RecoveryBringsTheCarBackFromThePush) {
   EXPECT_GT(without.excursion_m, without.fair_allowed_m);
   EXPECT_TRUE(with.fair_pass) << with.fair_why;
   EXPECT_LT(with.excursion_m, without.excursion_m - 2.0);
+}
+
+// An ELK road edge beyond the grid (80 km/h, the car drifting at 1.3 m/s
+// where the grid stops at 0.6; Euro NCAP's ncap_base): the comfort law alone
+// ends 1.80 m past the edge, the recovery 1.67 m (the robot's release and
+// the hands-off hold come first, as in every cell). From the trace: the
+// recovery turns the wheel harder than comfort allows (the torsion bar past
+// the comfort bound's 0.5 N m, 0.82 measured; the comfort law 0.53) and
+// within the emergency bound.
+TEST(Envelope, RecoveryAtARoadEdgeBeyondComfort) {
+  NcapTest t;
+  t.test = "elk_road_edge";
+  t.speed_kmh = 80;
+  t.lateral_velocity_mps = 1.3;
+  t.marking = "road_edge";
+  auto run = [&](const char* recovery) {
+    const Scenario base = LoadScenario("ncap_base", {std::string("lks.shaped.recovery=") + recovery});
+    std::vector<Telemetry> rows;
+    const NcapResult r = RunNcapTest(t, base, [&](const Telemetry& x) { rows.push_back(x); });
+    return std::make_pair(r, test::SmoothnessOf(NcapScenario(t, base).params, rows, r.drift_start_s + 0.1));
+  };
+  const auto [with, with_smooth] = run("true");
+  const auto [without, without_smooth] = run("false");
+  EXPECT_GT(with.dtle_m, without.dtle_m + 0.1);
+  EXPECT_GT(with_smooth.torsion_bar_deviation_nm, 0.6);
+  EXPECT_LE(with_smooth.torsion_bar_deviation_nm, 1.0);
+  EXPECT_LE(with_smooth.jerk_mps3, 10.0);
 }
 
 // The criterion can fail: a push with lane keeping off never comes back.
@@ -296,3 +324,4 @@ TEST(Plant, EveryLoaderExtremeStaysFinite) {
 
 }  // namespace
 }  // namespace lksim
+
