@@ -97,7 +97,7 @@ set_tests_properties(LongRender.TenMinutesOfVideo PROPERTIES TIMEOUT 600 LABELS 
 if(TARGET lksim_python)
   set(py_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "LKSIM_BINARY=$<TARGET_FILE:lksim>"
              "LKSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR}" "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg")
-  foreach(t core sweep research)
+  foreach(t core sweep research docs)
     add_test(NAME Python.${t} COMMAND ${LKSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${t}.py WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     set_tests_properties(Python.${t} PROPERTIES ENVIRONMENT "${py_env}" TIMEOUT 300)

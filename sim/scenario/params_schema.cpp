@@ -123,7 +123,8 @@ std::vector<ParamSpec> Build() {
       // The road's shape: read once into the road the loader builds, so they
       // have a getter for their default but no setter.
       {.path = "road.lane_width_m", .unit = "m", .range = Closed(0, 20),
-       .doc = "a segment road's lane width; must exceed the car's width over the tyres",
+       .doc = "a segment road's lane width; must exceed the car's width over the tyres (1.625 m for the "
+              "shipped compact car: that or less is refused)",
        .get = [](const Params& p) -> double { return p.road.lane_width_m(); }},
       {.path = "road.left_edge", .type = ParamType::kChoice,
        .doc = "what bounds a segment road's lane on the left: a solid or a dashed line (beyond a dashed one the renderer "
