@@ -102,6 +102,10 @@ if(TARGET lksim_python)
              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${t}.py WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     set_tests_properties(Python.${t} PROPERTIES ENVIRONMENT "${py_env}" TIMEOUT 300)
   endforeach()
+  # Every shell example of README.md and docs/*.md as written (docs_examples.sh).
+  add_test(NAME Docs.ShellExamplesRunAsWritten
+           COMMAND ${CMAKE_SOURCE_DIR}/tests/docs_examples.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(Docs.ShellExamplesRunAsWritten PROPERTIES TIMEOUT 300)
   add_test(NAME Python.NotebookExecutes
            COMMAND ${LKSIM_PYTHON_EXECUTABLE} -m jupyter nbconvert --to notebook --execute --ExecutePreprocessor.timeout=600
                    --output-dir ${CMAKE_BINARY_DIR}/notebook_out ${CMAKE_SOURCE_DIR}/docs/notebooks/vehicle_dynamics.ipynb
