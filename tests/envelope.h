@@ -32,7 +32,7 @@ struct EnvelopeResult {
   Smoothness smoothness;         // of lane keeping after the release (smoothness.h)
   bool pass = false;
   std::string why;
-  // The same verdict against the fair bound (FairBoundOf) in place of
+  // The same verdict against the fair bound (FairAllowance) in place of
   // allowed_m: what an ideal system achieves, not this controller's latency.
   double fair_allowed_m = 0;
   bool fair_pass = false;
