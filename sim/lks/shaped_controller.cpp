@@ -502,16 +502,15 @@ double Voltage(const LateralPlant& plant, ShapedState& s, const LateralInputs& i
   const bool emergency =
       out > 0 && !NeedToStop(sp, out, s.side * s.shaped_accel_mps2, margin + tolerance - out * latency).room_suffices;
   // A recovery (lks.shaped.recovery): once a wheel is kRecoveryPastM past
-  // the line or the road edge, or the comfort limits (the whole room at
-  // max_jerk_mps3, after the loop's latency) cannot stop the car within
-  // kRecoveryPastM of it, the preview law's departure kill steers, within
-  // the EPS's limits rather than the driveability ones (RecoveryVoltage),
-  // entered bumplessly.
+  // the line or the road edge, or the car is beyond comfort (below), the
+  // preview law's departure kill steers, within the EPS's limits rather
+  // than the driveability ones (RecoveryVoltage), entered bumplessly.
   const bool toward_occupied = s.side > 0 ? lane.left_occupied : lane.right_occupied;
   // Beyond comfort: the comfort law at its hardest (the jerk rising at
   // max_onset_jerk_mps3 at once, the whole room) cannot stop the lateral
   // speed the car has now within kRecoveryPastM of the boundary. How far
-  // beyond (a triangular stop covers v sqrt(v / J)) sets the recovery's
+  // beyond the same stop would end from the pipeline's speed after its
+  // latency (a triangular stop covers v sqrt(v / J)) sets the recovery's
   // share of its authority, full from kFullAuthorityBeyondM.
   const double now_out = std::max(0.0, s.side * lane.lateral_speed_mps);
   const double now_accel = s.side * (lane.lateral_accel_mps2 - lane.speed_mps * lane.speed_mps * lane.road_curvature_1pm);
