@@ -94,7 +94,9 @@ TEST(Envelope, FortyPushesAgainstTheFairBound) {
 }
 TEST(Envelope, FortyPushesWithRecovery) {
   const int passed = FairPasses({"lks.shaped.recovery=true"});
-  if (!std::getenv("LKSIM_ENVELOPE_CASE")) EXPECT_EQ(passed, 40);
+  if (!std::getenv("LKSIM_ENVELOPE_CASE")) {
+    EXPECT_EQ(passed, 40);
+  }
 }
 
 // The case: 94 km/h on R 410 m (mu 0.8), 3.4 N m for 0.8 s toward
