@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 
+#include "angles.h"
 #include "io/input_error.h"
 #include "io/json_reader.h"
 #include "io/opendrive_reader.h"
@@ -18,7 +19,6 @@
 namespace lksim {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr double kKmhToMps = 1.0 / 3.6;
 
 bool IsIndex(const std::string& s) {

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "angles.h"
 #include "tyre/tyre.h"
 #include "vehicle/vehicle_model.h"
 
 namespace lksim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // The lateral loop's phase-margin target.
 constexpr double kPhaseMarginRad = 45.0 * kPi / 180.0;
 

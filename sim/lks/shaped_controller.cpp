@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 
+#include "angles.h"
 #include "control/pi.h"
 
 namespace lksim {
@@ -48,7 +49,6 @@ constexpr double kSteeringRateShare = 0.8;
 // as fast as the car may cross once the robot lets go.
 constexpr double kRateBoundFromMps = 70 / 3.6, kRateBoundFadeFromMps = 50 / 3.6;
 constexpr double kRateBoundTopMps = 0.6 + 0.08;
-constexpr double kDegToRad = 3.14159265358979323846 / 180;
 // A recovery's S-curve: the rise of the wheel's angular acceleration (the
 // torsion mode's period is 0.11 s), the final approach (|gap| / this: the
 // time-optimal rule's gain grows without bound at the end), the target's

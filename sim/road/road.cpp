@@ -5,10 +5,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "angles.h"
+
 namespace lksim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // A closed loop is unrolled this far (250 km/h for an hour, and some).
 constexpr double kMaxRouteM = 400e3;
 constexpr size_t kMaxPieces = 100000;

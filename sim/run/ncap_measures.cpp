@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "angles.h"
 #include "run/ncap.h"
 #include "run/phaseless_filter.h"
 #include "sensing.h"
@@ -11,7 +12,6 @@
 namespace lksim {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr double kReleaseS = 0.1;              // the robot lets go over this (ncap.cpp)
 constexpr double kLogFilterHz = 10.0;          // steering velocity: 12-pole phaseless Butterworth at 10 Hz
 constexpr double kMinAngleChangeDeg = 5.0;     // the wheel-rate limit applies from this change on

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "angles.h"
+
 namespace lksim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Biquad {
   double b0, b1, b2, a1, a2;

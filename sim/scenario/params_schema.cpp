@@ -5,6 +5,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "angles.h"
 #include "io/input_error.h"
 #include "lks/lateral_controller.h"
 
@@ -12,7 +13,6 @@ namespace lksim {
 namespace {
 
 // The loader's conversions, exactly (the CSVs depend on their rounding).
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr double kKmhToMps = 1.0 / 3.6;
 
 // Accessors: a member as it is, a bool, or a member scaled from the file's unit.

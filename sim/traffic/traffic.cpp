@@ -2,10 +2,11 @@
 
 #include <cmath>
 
+#include "angles.h"
+
 namespace lksim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // The station's rate of a point moving at unit speed along the target's line.
 double StationRate(const Road& road, const TrafficObject& o, double station) {

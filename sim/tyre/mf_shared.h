@@ -5,12 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "angles.h"
 #include "tyre/mf_params.h"
 #include "tyre/tyre.h"
 
 namespace lksim::mf {
 
-constexpr double kPi = 3.14159265358979323846;
+using lksim::kPi;  // angles.h
 constexpr double kEps = 1e-6;  // guards divisions; keeps the sign of the divisor
 
 inline double Sgn(double x) { return x < 0 ? -1.0 : 1.0; }

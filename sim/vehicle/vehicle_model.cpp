@@ -3,13 +3,13 @@
 #include <cmath>
 #include <complex>
 
+#include "angles.h"
 #include "integrator.h"
 #include "tyre/tyre.h"
 
 namespace lksim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Low-speed slip damping (Pacejka 2006 §7.2.2, k_Vlow0 = 770 N s/m): keeps the
 // transient slip states damped when the |vx|/sigma term vanishes near standstill.
 constexpr double kLowSpeedDampingNspm = 770.0;
