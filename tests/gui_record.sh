@@ -25,6 +25,21 @@ size=$(ffprobe -v error -select_streams v:0 -show_entries stream=width,height -o
 # The start and the end of the recording were announced.
 grep -q "recording to $work/rec.mp4" "$work/stderr" && grep -q "recording finished" "$work/stderr" \
   || { echo "gui_record: no notice of the recording's start and end" >&2; cat "$work/stderr" >&2; exit 1; }
+# Slower than real time, the window said so (the frames still follow
+# simulated time); keeping up, it did not. Within 10 % of real time either.
+python3 - "$work/stderr" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+m = re.search(r"quit at t = [0-9.]+ s: ([0-9.]+) s simulated in ([0-9.]+) s of wall time", text)
+assert m, "gui_record: no timing line from the recording run"
+sim, wall = map(float, m.groups())
+told = "real time: its frames follow simulated time" in text
+print("gui_record: recorded %.2f s simulated in %.2f s of wall time; the pace %s" % (sim, wall, "told" if told else "not told"))
+if wall > 1.1 * sim:
+    assert told, "gui_record: the recording ran slower than real time and the window did not say"
+if sim > 1.1 * wall:
+    assert not told, "gui_record: the recording kept up and the window said it was slow"
+PY
 # No repeated frames: the MD5 of each decoded frame against the one before.
 repeats=$(ffmpeg -v error -i "$work/rec.mp4" -f framemd5 - | awk '!/^#/ {if ($NF == last) n++; last = $NF} END {print n + 0}')
 echo "gui_record: $repeats of $frames frames repeat the one before"

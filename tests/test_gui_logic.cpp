@@ -21,6 +21,16 @@ namespace {
 
 Session MakeSession() { return Session(LoadScenario("paper_case1_straight")); }
 
+// The recording's pace: told once it runs slower than real time, with the
+// factor; silent while it keeps up or before there is enough to judge.
+TEST(Session, RecordingSlowerThanRealTimeIsTold) {
+  EXPECT_NE(RecordingPaceNotice(1.0, 2.5).find("0.40x real time"), std::string::npos);
+  EXPECT_EQ(RecordingPaceNotice(2.5, 2.5), "");     // real time
+  EXPECT_EQ(RecordingPaceNotice(2.4, 2.5), "");     // within 5 %
+  EXPECT_NE(RecordingPaceNotice(2.3, 2.5), "");
+  EXPECT_EQ(RecordingPaceNotice(0.2, 1.9), "");     // too early to say
+}
+
 TEST(Session, HandsOffZeroesEveryTorqueSource) {
   Session s = MakeSession();
   s.input.slider_nm = 2;

@@ -84,6 +84,8 @@ struct App {
   double quit_at_s = -1;    // --quit-at
   int video_w = 0, video_h = 0;  // the recording's frame size, fixed at its start
   double video_start_s = 0;      // simulated time the recording started at
+  std::chrono::steady_clock::time_point video_wall_start;  // ...and the wall clock
+  bool video_pace_said = false;  // RecordingPaceNotice given for this recording
 };
 
 App* g_app = nullptr;
@@ -351,6 +353,8 @@ void ToggleRecording(App& app, int view_w, int view_h) {
       app.video = std::make_unique<VideoWriter>(path, app.video_w, app.video_h, 30);
       Say(app, "recording to " + path);
       app.next_video_time = app.video_start_s = app.session->state().time_s;
+      app.video_wall_start = std::chrono::steady_clock::now();
+      app.video_pace_said = false;
     }
   } catch (const std::exception& e) {
     app.video.reset();
@@ -401,6 +405,11 @@ void WriteVideoFrame(App& app, Renderer& renderer) {
   try {
     app.video->Write(img);
     app.next_video_time += 1.0 / 30;
+    if (!app.video_pace_said) {
+      const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - app.video_wall_start).count();
+      const std::string pace = RecordingPaceNotice(app.session->state().time_s - app.video_start_s, wall_s);
+      if (!pace.empty()) Say(app, pace), app.video_pace_said = true;
+    }
   } catch (const std::exception& e) {
     app.video.reset();
     app.ui.recording = false;

@@ -209,4 +209,13 @@ void Session::CloseLog() {
   log_.reset();
 }
 
+std::string RecordingPaceNotice(double simulated_s, double wall_s) {
+  if (wall_s < kRecordingPaceCheckS || simulated_s >= 0.95 * wall_s) return "";
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "recording at %.2fx real time: its frames follow simulated time, so the video plays at full speed",
+                simulated_s / wall_s);
+  return text;
+}
+
 }  // namespace lksim

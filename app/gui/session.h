@@ -111,4 +111,12 @@ class Session {
   std::unique_ptr<std::ofstream> log_;
 };
 
+// A recording's frames follow simulated time, so its video plays at full
+// speed however slowly it was made; a user watching the window should still
+// be told when it runs slower than real time. The notice, once the recording
+// has run kRecordingPaceCheckS of wall time at under 95 % of real time;
+// empty while it keeps up (or too early to say).
+constexpr double kRecordingPaceCheckS = 2.0;
+std::string RecordingPaceNotice(double simulated_s, double wall_s);
+
 }  // namespace lksim
